@@ -1,0 +1,84 @@
+//! Plant + controller + reference as one [`System`]: the state vector is the
+//! plant's state followed by the controller's (Ŵ, σ̂₀), so the adaptive
+//! states are integrated with the plant and the controller is evaluated at
+//! every integration stage (MODEL.md section 3).
+
+use crate::control::{ControlOutputs, Controller};
+use crate::error::SimError;
+use crate::model::GraspKinematics;
+use crate::plant::{Plant, PlantOutputs};
+use crate::sim::System;
+use crate::trajectory::{Quintic, Reference};
+
+/// Everything computed at the last evaluation of the closed loop.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepOutputs {
+    /// Time, s.
+    pub t: f64,
+    /// The measured kinematic state (z, ż, q, q̇, J, A, σ_min).
+    pub kin: GraspKinematics,
+    /// The reference z_d, ż_d, z̈_d.
+    pub reference: Reference,
+    /// τ, F_z^d, F^d, ‖Ŵ‖, σ̂₀.
+    pub control: ControlOutputs,
+    /// Contact wrenches, resultant, z̈.
+    pub plant: PlantOutputs,
+}
+
+/// The closed loop.
+#[derive(Debug, Clone)]
+pub struct ClosedLoop<P, C> {
+    /// The plant.
+    pub plant: P,
+    /// The controller.
+    pub controller: C,
+    /// The planned path.
+    pub trajectory: Quintic,
+    plant_dim: usize,
+    last: Option<StepOutputs>,
+}
+
+impl<P: Plant, C: Controller> ClosedLoop<P, C> {
+    /// Connects `plant`, `controller` and `trajectory`.
+    pub fn new(plant: P, controller: C, trajectory: Quintic) -> Self {
+        let plant_dim = plant.state_dim();
+        Self { plant, controller, trajectory, plant_dim, last: None }
+    }
+
+    /// Length of the plant's part of the state.
+    pub fn plant_dim(&self) -> usize {
+        self.plant_dim
+    }
+
+    /// The initial closed-loop state: the plant at rest at `z0`, the controller at its initial state.
+    pub fn initial_state(&self, z0: &nalgebra::Vector3<f64>) -> Result<Vec<f64>, SimError> {
+        let mut x = vec![0.0; self.dim()];
+        let (xp, xc) = x.split_at_mut(self.plant_dim);
+        self.plant.initial_state(z0, xp)?;
+        self.controller.initial_state(xc);
+        Ok(x)
+    }
+
+    /// The outputs of the last evaluation (None before the first).
+    pub fn outputs(&self) -> Option<&StepOutputs> {
+        self.last.as_ref()
+    }
+}
+
+impl<P: Plant, C: Controller> System for ClosedLoop<P, C> {
+    fn dim(&self) -> usize {
+        self.plant_dim + self.controller.state_dim()
+    }
+
+    fn derivative(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), SimError> {
+        let (xp, xc) = x.split_at(self.plant_dim);
+        let (dxp, dxc) = dxdt.split_at_mut(self.plant_dim);
+        let kin = self.plant.measure(t, xp)?;
+        let reference = self.trajectory.at(t);
+        let control = self.controller.control(t, &kin, &reference, xc, dxc);
+        let mut plant = PlantOutputs::default();
+        self.plant.derivative(t, xp, &kin, &control.tau, dxp, &mut plant)?;
+        self.last = Some(StepOutputs { t, kin, reference, control, plant });
+        Ok(())
+    }
+}

@@ -1,0 +1,119 @@
+//! The paper's hybrid force/position controller, eq. (19):
+//! `τ = f0 + Ŵᵀ h(x) + J_Bᵀ F^d + K_s ξ`, with the network update
+//! `dŴ/dt = Γ h ξᵀ` and the object model `F^d = E⁺ Y₀ σ̂₀`,
+//! `dσ̂₀/dt = −Γ₀ Y₀ᵀ s₀` (MODEL.md section 4).
+//!
+//! Switching parts off gives the baselines: no network and no object model is
+//! eq. (14); no network alone is "eq. (19) without Ŵᵀh".
+//!
+//! State layout: Ŵ (m×6, row-major) if the network is on, then σ̂₀ (2) if the
+//! object model is on.
+
+use nalgebra::{Vector2, Vector4, Vector6};
+
+use super::nominal::{force_map, nominal_torque, Variant};
+use super::object_model::{desired_resultant, parameter_rate};
+use super::rbf::RbfNetwork;
+use super::{joint_error, ControlOutputs, Controller, Gains, TrackingError};
+use crate::model::{DualArm, GraspKinematics};
+use crate::trajectory::Reference;
+
+/// The network part of eq. (19): its shape and the initial weight Ŵ(0).
+#[derive(Debug, Clone, PartialEq)]
+pub struct NetworkPart {
+    /// Shape and learning rate.
+    pub net: RbfNetwork,
+    /// Every entry of Ŵ(0) (reference 6; the conclusion's variant 0).
+    pub w0: f64,
+}
+
+/// Eq. (19) and its reductions.
+#[derive(Debug, Clone)]
+pub struct AdaptiveController {
+    model: DualArm,
+    gains: Gains,
+    variant: Variant,
+    network: Option<NetworkPart>,
+    object_model: bool,
+    /// Workspace: the m activations h(x).
+    h: Vec<f64>,
+}
+
+impl AdaptiveController {
+    /// `model` is the controller's nominal model; `network` None drops Ŵᵀh;
+    /// `object_model` false drops `J_Bᵀ F^d` (eq. 14 when both are off).
+    pub fn new(model: DualArm, gains: Gains, variant: Variant, network: Option<NetworkPart>, object_model: bool) -> Self {
+        let m = network.as_ref().map_or(0, |n| n.net.nodes());
+        Self { model, gains, variant, network, object_model, h: vec![0.0; m] }
+    }
+
+    fn weight_count(&self) -> usize {
+        self.network.as_ref().map_or(0, |n| n.net.weight_count())
+    }
+
+    /// The nominal object parameters σ₀ = (M, J) of the controller's model: σ̂₀(0).
+    pub fn nominal_sigma0(&self) -> Vector2<f64> {
+        Vector2::new(self.model.object.mass(), self.model.object.inertia())
+    }
+}
+
+impl Controller for AdaptiveController {
+    fn state_dim(&self) -> usize {
+        self.weight_count() + if self.object_model { 2 } else { 0 }
+    }
+
+    fn initial_state(&self, x: &mut [f64]) {
+        let nw = self.weight_count();
+        if let Some(n) = &self.network {
+            x[..nw].fill(n.w0);
+        }
+        if self.object_model {
+            let s0 = self.nominal_sigma0();
+            x[nw] = s0.x;
+            x[nw + 1] = s0.y;
+        }
+    }
+
+    fn control(&mut self, _t: f64, kin: &GraspKinematics, r: &Reference, state: &[f64], dstate: &mut [f64]) -> ControlOutputs {
+        let g = &self.gains;
+        let err = TrackingError::new(kin, r, &g.lambda);
+        let xi = joint_error(kin, &err.s);
+        let theta = kin.z.z;
+        let grasp = &self.model.grasp;
+        let e_pinv = grasp.grasp_matrix_pinv(theta);
+        let jbt = grasp.force_jacobian_t(theta, &kin.j);
+        let jbt_epinv = force_map(&jbt, &e_pinv);
+        let a = r.zdd + g.lambda.component_mul(&err.ed);
+        let v = r.zd + g.lambda.component_mul(&err.e);
+        let mut tau = nominal_torque(&self.model, kin, &a, &v, self.variant, &jbt_epinv) + g.ks.component_mul(&xi);
+        let mut out = ControlOutputs { sigma0_hat: self.nominal_sigma0(), ..Default::default() };
+
+        let nw = self.weight_count();
+        if let Some(n) = &self.network {
+            let x = Vector6::new(err.e.x, err.e.y, err.e.z, err.ed.x, err.ed.y, err.ed.z);
+            n.net.activations(&x, &mut self.h);
+            let w_hat = &state[..nw];
+            tau += n.net.output(w_hat, &self.h);
+            n.net.weight_rate(&self.h, &xi, &mut dstate[..nw]);
+            out.w_hat_norm = w_hat.iter().map(|w| w * w).sum::<f64>().sqrt();
+        }
+        if self.object_model {
+            let sigma_hat = Vector2::new(state[nw], state[nw + 1]);
+            let zd_r = r.zd + g.gamma.component_mul(&err.e);
+            let zdd_r = r.zdd + g.gamma.component_mul(&err.ed);
+            let s0 = kin.zd - zd_r;
+            let gravity = self.model.object.gravity();
+            let fz_d = desired_resultant(&zdd_r, gravity, &sigma_hat);
+            let f_d: Vector4<f64> = e_pinv * fz_d;
+            tau += jbt * f_d;
+            let rate = parameter_rate(&zdd_r, gravity, &s0, &g.gamma0);
+            dstate[nw] = rate.x;
+            dstate[nw + 1] = rate.y;
+            out.fz_d = fz_d;
+            out.f_d = f_d;
+            out.sigma0_hat = sigma_hat;
+        }
+        out.tau = tau;
+        out
+    }
+}

@@ -1,0 +1,150 @@
+//! The radial-basis-function network of eqs. (20)–(22): `Δf̂ = Ŵᵀ h(x)`,
+//! `h_j(x) = exp(−‖x − c_j‖² / (2 b²))`, with the update `dŴ/dt = Γ h ξᵀ`
+//! (eq. 27 with its sign mended, MODEL.md row 4).
+//!
+//! The centres lie on the diagonal of the input space, `c_j = v_j (1, …, 1)`,
+//! with `v_j` evenly spaced on `[v_min, v_max]` (MODEL.md row 6). Then the
+//! exponent is quadratic in j and `h_{j+1} = h_j ρ_j`, `ρ_{j+1} = ρ_j exp(−n Δ²/b²)`:
+//! two `exp` calls per evaluation instead of m. [`RbfNetwork::activations_direct`]
+//! is the plain formula, kept to test the recurrence.
+
+use nalgebra::Vector6;
+
+use crate::error::{positive, ParamError};
+
+/// Input dimension n: x = (e, ė) ∈ R⁶.
+pub const INPUTS: usize = 6;
+/// Output dimension: one torque per joint.
+pub const OUTPUTS: usize = 6;
+
+/// A validated RBF network shape and learning rate (no weights: Ŵ is state).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RbfNetwork {
+    nodes: usize,
+    v_min: f64,
+    spacing: f64,
+    width: f64,
+    rate: f64,
+    /// exp(−n Δ² / b²): the constant ratio of successive ratios.
+    rho_step: f64,
+}
+
+impl RbfNetwork {
+    /// `nodes` m ≥ 1 centres on `[v_min, v_max]` (m = 1: at `v_min`), width
+    /// `b > 0`, learning rate `Γ > 0` (reference: 50, −2, 2, 10, 2).
+    pub fn new(nodes: usize, v_min: f64, v_max: f64, width: f64, rate: f64) -> Result<Self, ParamError> {
+        if nodes == 0 {
+            return Err(ParamError::new("controller.rbf.nodes", nodes, "at least 1 node"));
+        }
+        crate::error::finite("controller.rbf.centre_min", v_min, "")?;
+        crate::error::finite("controller.rbf.centre_max", v_max, "")?;
+        if v_max < v_min {
+            return Err(ParamError::new("controller.rbf.centre_max", v_max, format!("a value >= centre_min = {v_min}")));
+        }
+        positive("controller.rbf.width", width, "")?;
+        positive("controller.rbf.rate", rate, "")?;
+        let spacing = if nodes > 1 { (v_max - v_min) / (nodes - 1) as f64 } else { 0.0 };
+        let rho_step = (-(INPUTS as f64) * spacing * spacing / (width * width)).exp();
+        Ok(Self { nodes, v_min, spacing, width, rate, rho_step })
+    }
+
+    /// m, the number of hidden nodes.
+    pub fn nodes(&self) -> usize {
+        self.nodes
+    }
+    /// Γ.
+    pub fn rate(&self) -> f64 {
+        self.rate
+    }
+    /// Number of weights, m × 6 (Ŵ is m×6, stored row-major: `w[j * 6 + k]`).
+    pub fn weight_count(&self) -> usize {
+        self.nodes * OUTPUTS
+    }
+    /// v_j, the position of centre j along the diagonal.
+    pub fn centre(&self, j: usize) -> f64 {
+        self.v_min + j as f64 * self.spacing
+    }
+
+    /// `h(x)` by the plain formula of eq. (20): m calls to `exp`.
+    pub fn activations_direct(&self, x: &Vector6<f64>, h: &mut [f64]) {
+        let inv = 1.0 / (2.0 * self.width * self.width);
+        for (j, hj) in h.iter_mut().enumerate().take(self.nodes) {
+            let c = self.centre(j);
+            let d2: f64 = x.iter().map(|xi| (xi - c) * (xi - c)).sum();
+            *hj = (-d2 * inv).exp();
+        }
+    }
+
+    /// `h(x)` (eq. 20) into `h[..m]`, by the recurrence along the diagonal.
+    pub fn activations(&self, x: &Vector6<f64>, h: &mut [f64]) {
+        let inv = 1.0 / (2.0 * self.width * self.width);
+        let n = INPUTS as f64;
+        let sum: f64 = x.iter().sum();
+        let norm2 = x.norm_squared();
+        let v0 = self.v_min;
+        let e0 = -(norm2 - 2.0 * v0 * sum + n * v0 * v0) * inv;
+        let d = self.spacing;
+        let d0 = (2.0 * d * sum - n * (2.0 * v0 * d + d * d)) * inv;
+        if !(e0 > -600.0 && d0.abs() < 600.0) {
+            // far from every centre, or not finite: the plain formula is safe
+            self.activations_direct(x, h);
+            return;
+        }
+        let mut hj = e0.exp();
+        let mut ratio = d0.exp();
+        for slot in h.iter_mut().take(self.nodes) {
+            *slot = hj;
+            hj *= ratio;
+            ratio *= self.rho_step;
+        }
+    }
+
+    /// `Ŵᵀ h` (eq. 22), a torque per joint.
+    pub fn output(&self, w_hat: &[f64], h: &[f64]) -> Vector6<f64> {
+        let mut y = Vector6::zeros();
+        for (j, hj) in h.iter().enumerate().take(self.nodes) {
+            let row = &w_hat[j * OUTPUTS..(j + 1) * OUTPUTS];
+            for k in 0..OUTPUTS {
+                y[k] += row[k] * hj;
+            }
+        }
+        y
+    }
+
+    /// `dŴ/dt = Γ h ξᵀ` into `dw` (row-major like Ŵ).
+    pub fn weight_rate(&self, h: &[f64], xi: &Vector6<f64>, dw: &mut [f64]) {
+        for (j, hj) in h.iter().enumerate().take(self.nodes) {
+            let g = self.rate * hj;
+            let row = &mut dw[j * OUTPUTS..(j + 1) * OUTPUTS];
+            for k in 0..OUTPUTS {
+                row[k] = g * xi[k];
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn recurrence_matches_direct_formula() {
+        let net = RbfNetwork::new(50, -2.0, 2.0, 10.0, 2.0).unwrap();
+        let mut a = vec![0.0; 50];
+        let mut b = vec![0.0; 50];
+        for x in [Vector6::zeros(), Vector6::new(0.01, -0.002, 0.3, 1.0, -2.0, 0.5), Vector6::repeat(3.0), Vector6::repeat(-40.0)] {
+            net.activations(&x, &mut a);
+            net.activations_direct(&x, &mut b);
+            for j in 0..50 {
+                assert!((a[j] - b[j]).abs() <= 1e-13 * b[j].max(1e-300) + 1e-300, "j={j}: {} vs {}", a[j], b[j]);
+            }
+        }
+        let narrow = RbfNetwork::new(7, -1.0, 3.0, 0.4, 1.0).unwrap();
+        let x = Vector6::new(0.5, 0.7, 0.1, 0.9, 0.2, 0.4);
+        narrow.activations(&x, &mut a[..7]);
+        narrow.activations_direct(&x, &mut b[..7]);
+        for j in 0..7 {
+            assert!((a[j] - b[j]).abs() <= 1e-12 * b[j] + 1e-300);
+        }
+    }
+}

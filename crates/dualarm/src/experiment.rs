@@ -1,0 +1,207 @@
+//! From a validated [`Scenario`] to a runnable closed loop, and running it.
+
+use nalgebra::{Vector2, Vector3, Vector6};
+
+use crate::arm::{Arm, Link};
+use crate::closed_loop::ClosedLoop;
+use crate::control::adaptive::{AdaptiveController, NetworkPart};
+use crate::control::computed_torque::ComputedTorque;
+use crate::control::rbf::RbfNetwork;
+use crate::control::{ControlOutputs, Controller, Gains, Passive};
+use crate::error::{finite, positive, ParamError, SimError};
+use crate::model::{DualArm, GraspKinematics};
+use crate::object::Object;
+use crate::plant::rigid::RigidGrasp;
+use crate::plant::{Plant, PlantOutputs};
+use crate::scenario::{ArmSpec, ControllerKind, PlantKind, Scenario};
+use crate::sim::{simulate, step_count, Observer};
+use crate::trajectory::{Quintic, Reference};
+
+/// Any plant a scenario can name (enum dispatch keeps the loop monomorphic).
+#[derive(Debug, Clone)]
+pub enum AnyPlant {
+    /// The rigid grasp.
+    Rigid(RigidGrasp),
+}
+
+impl Plant for AnyPlant {
+    fn state_dim(&self) -> usize {
+        match self {
+            AnyPlant::Rigid(p) => p.state_dim(),
+        }
+    }
+    fn initial_state(&self, z0: &Vector3<f64>, x: &mut [f64]) -> Result<(), SimError> {
+        match self {
+            AnyPlant::Rigid(p) => p.initial_state(z0, x),
+        }
+    }
+    fn measure(&self, t: f64, x: &[f64]) -> Result<GraspKinematics, SimError> {
+        match self {
+            AnyPlant::Rigid(p) => p.measure(t, x),
+        }
+    }
+    fn derivative(&self, t: f64, x: &[f64], kin: &GraspKinematics, tau: &Vector6<f64>, dxdt: &mut [f64], out: &mut PlantOutputs) -> Result<(), SimError> {
+        match self {
+            AnyPlant::Rigid(p) => p.derivative(t, x, kin, tau, dxdt, out),
+        }
+    }
+    fn energy(&self, x: &[f64]) -> Result<f64, SimError> {
+        match self {
+            AnyPlant::Rigid(p) => p.energy(x),
+        }
+    }
+}
+
+/// Any controller a scenario can name.
+#[derive(Debug, Clone)]
+pub enum AnyController {
+    /// Eq. (19) or one of its reductions.
+    Adaptive(AdaptiveController),
+    /// Exact-model computed torque.
+    ComputedTorque(ComputedTorque),
+    /// τ = 0.
+    Passive(Passive),
+}
+
+impl Controller for AnyController {
+    fn state_dim(&self) -> usize {
+        match self {
+            AnyController::Adaptive(c) => c.state_dim(),
+            AnyController::ComputedTorque(c) => c.state_dim(),
+            AnyController::Passive(c) => c.state_dim(),
+        }
+    }
+    fn initial_state(&self, x: &mut [f64]) {
+        match self {
+            AnyController::Adaptive(c) => c.initial_state(x),
+            AnyController::ComputedTorque(c) => c.initial_state(x),
+            AnyController::Passive(c) => c.initial_state(x),
+        }
+    }
+    fn control(&mut self, t: f64, kin: &GraspKinematics, r: &Reference, state: &[f64], dstate: &mut [f64]) -> ControlOutputs {
+        match self {
+            AnyController::Adaptive(c) => c.control(t, kin, r, state, dstate),
+            AnyController::ComputedTorque(c) => c.control(t, kin, r, state, dstate),
+            AnyController::Passive(c) => c.control(t, kin, r, state, dstate),
+        }
+    }
+}
+
+/// The closed loop a scenario describes.
+pub type Loop = ClosedLoop<AnyPlant, AnyController>;
+
+/// A validated, ready-to-run experiment.
+#[derive(Debug, Clone)]
+pub struct Experiment {
+    /// The scenario it was built from.
+    pub scenario: Scenario,
+    /// The plant's (true) model.
+    pub model: DualArm,
+    /// The controller's nominal model.
+    pub nominal: DualArm,
+    /// Plant, controller and path.
+    pub system: Loop,
+    /// The initial closed-loop state.
+    pub x0: Vec<f64>,
+    /// Step, s.
+    pub dt: f64,
+    /// Number of steps.
+    pub steps: usize,
+}
+
+fn vec_field<const N: usize>(field: &str, v: &[f64; N], unit: &str) -> Result<(), ParamError> {
+    for (i, x) in v.iter().enumerate() {
+        finite(&format!("{field}[{i}]"), *x, unit)?;
+    }
+    Ok(())
+}
+
+fn build_arm(spec: &ArmSpec, field: &str, gravity: f64) -> Result<Arm<3>, ParamError> {
+    let links: [Link; 3] =
+        spec.links.as_slice().try_into().map_err(|_| {
+            ParamError::new(format!("{field}.links"), format!("{} links", spec.links.len()), "exactly 3 links (the rigid grasp needs 3-DOF arms)")
+        })?;
+    vec_field(&format!("{field}.base"), &spec.base, "m")?;
+    Arm::new(Vector2::new(spec.base[0], spec.base[1]), links, gravity).map_err(|e| e.within(field))
+}
+
+impl Scenario {
+    /// The physical model of the scenario (the plant's).
+    pub fn dual_arm(&self) -> Result<DualArm, ParamError> {
+        finite("gravity", self.gravity, "m/s^2")?;
+        let left = build_arm(&self.arms.left, "arms.left", self.gravity)?;
+        let right = build_arm(&self.arms.right, "arms.right", self.gravity)?;
+        let o = &self.object;
+        let object = Object::new(o.mass, o.width, o.height, o.inertia, self.gravity).map_err(|e| e.within("object"))?;
+        DualArm::new([left, right], object, self.grasp.offsets, self.grasp.tip_angles, [self.arms.left.elbow, self.arms.right.elbow])
+    }
+
+    /// The planned path.
+    pub fn quintic(&self) -> Result<Quintic, ParamError> {
+        let t = &self.trajectory;
+        Quintic::new(Vector3::from(t.start), Vector3::from(t.end), t.duration)
+    }
+
+    /// The controller's gains.
+    pub fn gains(&self) -> Result<Gains, ParamError> {
+        let g = &self.controller.gains;
+        Gains::new(Vector6::from(g.ks), Vector3::from(g.lambda), Vector3::from(g.gamma), Vector2::from(g.gamma0))
+    }
+
+    /// Validates everything and assembles the experiment. Fails with the first
+    /// invalid field, or when the start pose cannot be grasped.
+    pub fn build(&self) -> Result<Experiment, BuildError> {
+        let sim = &self.sim;
+        positive("sim.dt", sim.dt, "s")?;
+        positive("sim.duration", sim.duration, "s")?;
+        if sim.dt > sim.duration {
+            return Err(ParamError::new("sim.dt", sim.dt, format!("a step no longer than sim.duration = {} s", sim.duration)).into());
+        }
+        vec_field("sim.initial_offset", &sim.initial_offset, "m or rad")?;
+        positive("plant.sigma_min", self.plant.sigma_min, "m")?;
+        let model = self.dual_arm()?;
+        let nominal = model.nominal(self.model.deviation)?;
+        let trajectory = self.quintic()?;
+        let gains = self.gains()?;
+        let plant = match self.plant.kind {
+            PlantKind::Rigid => AnyPlant::Rigid(RigidGrasp::new(model.clone(), self.plant.sigma_min)),
+        };
+        let r = &self.controller.rbf;
+        let network = || -> Result<NetworkPart, ParamError> {
+            finite("controller.rbf.w0", r.w0, "")?;
+            Ok(NetworkPart { net: RbfNetwork::new(r.nodes, r.centre_min, r.centre_max, r.width, r.rate)?, w0: r.w0 })
+        };
+        let variant = self.controller.variant;
+        let controller = match self.controller.kind {
+            ControllerKind::Paper => AnyController::Adaptive(AdaptiveController::new(nominal.clone(), gains, variant, Some(network()?), true)),
+            ControllerKind::PaperNoNn => AnyController::Adaptive(AdaptiveController::new(nominal.clone(), gains, variant, None, true)),
+            ControllerKind::Eq14 => AnyController::Adaptive(AdaptiveController::new(nominal.clone(), gains, variant, None, false)),
+            ControllerKind::ComputedTorque => AnyController::ComputedTorque(ComputedTorque::new(model.clone(), gains)),
+            ControllerKind::Passive => AnyController::Passive(Passive),
+        };
+        let system = ClosedLoop::new(plant, controller, trajectory);
+        let z0 = trajectory.start() + Vector3::from(sim.initial_offset);
+        let x0 = system.initial_state(&z0).map_err(|e| BuildError::Start(e.cause))?;
+        Ok(Experiment { scenario: self.clone(), model, nominal, system, x0, dt: sim.dt, steps: step_count(sim.duration, sim.dt) })
+    }
+}
+
+/// Why a scenario cannot be run.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum BuildError {
+    /// A parameter is invalid.
+    #[error(transparent)]
+    Param(#[from] ParamError),
+    /// The start pose cannot be grasped.
+    #[error("the start pose z_d(0) + sim.initial_offset cannot be grasped: {0}")]
+    Start(crate::error::PoseError),
+}
+
+impl Experiment {
+    /// Runs the whole experiment, handing every step to `observer`. On a
+    /// numerical failure the observer has seen every step before it.
+    pub fn run<O: Observer<Loop>>(&mut self, observer: &mut O) -> Result<(), SimError> {
+        let mut x = self.x0.clone();
+        simulate(&mut self.system, &mut x, 0.0, self.dt, self.steps, observer)
+    }
+}

@@ -1,0 +1,77 @@
+//! Plants: the physical systems a controller drives. A plant owns a slice of
+//! the closed-loop state vector and gives its time derivative for given joint
+//! torques τ (6: arm 1's three joints, then arm 2's).
+//!
+//! * [`rigid::RigidGrasp`]: tips welded to the object, 3 DOF (MODEL.md section 3).
+//! * [`constrained`]: the same closed chain in 9 coordinates with 6 Lagrange
+//!   multipliers, an independent formulation used to check the first.
+
+pub mod constrained;
+pub mod rigid;
+
+use nalgebra::{Vector3, Vector6};
+
+use crate::error::SimError;
+use crate::model::GraspKinematics;
+
+/// Contact i's wrench on the object in the paper's terms: normal force `f`
+/// (N, > 0 presses into the object), tangential force `lambda` (N, along −n)
+/// and moment `mu` (N m, counter-clockwise).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ContactWrench {
+    /// f_i, N.
+    pub f: f64,
+    /// λ_i, N.
+    pub lambda: f64,
+    /// μ_i, N m.
+    pub mu: f64,
+}
+
+/// What a plant reports at one evaluation besides its derivative.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlantOutputs {
+    /// Each contact's wrench on the object.
+    pub wrench: [ContactWrench; 2],
+    /// The resultant of the contact wrenches about the object's centre,
+    /// `F_z = Σ G_iᵀ w_i = H_z z̈ + g_z` (Figure 7's "actual").
+    pub resultant: Vector3<f64>,
+    /// Object acceleration z̈.
+    pub zdd: Vector3<f64>,
+    /// Slip of each contact along the object's face since the start, m (0 on the rigid grasp).
+    pub slip: [f64; 2],
+    /// Separation of each pad from its face, m (> 0: apart; 0 on the rigid grasp).
+    pub gap: [f64; 2],
+    /// Friction coefficient μ of each contact; NaN on the rigid grasp (no friction law).
+    pub friction_coefficient: [f64; 2],
+    /// Whether the object is still held (always true on the rigid grasp).
+    pub held: bool,
+}
+
+impl Default for PlantOutputs {
+    fn default() -> Self {
+        Self {
+            wrench: Default::default(),
+            resultant: Vector3::zeros(),
+            zdd: Vector3::zeros(),
+            slip: [0.0; 2],
+            gap: [0.0; 2],
+            friction_coefficient: [f64::NAN; 2],
+            held: true,
+        }
+    }
+}
+
+/// A plant: a continuous-time system driven by the six joint torques.
+pub trait Plant {
+    /// Length of this plant's part of the state vector.
+    fn state_dim(&self) -> usize;
+    /// The state the reference run starts from, the object at `z0` at rest.
+    fn initial_state(&self, z0: &Vector3<f64>, x: &mut [f64]) -> Result<(), SimError>;
+    /// What a controller measures at state `x` (joint encoders and the object pose),
+    /// as the rigid-grasp kinematics built from them.
+    fn measure(&self, t: f64, x: &[f64]) -> Result<GraspKinematics, SimError>;
+    /// `dx/dt` at state `x` under torques `tau`, given this state's measurement `kin`.
+    fn derivative(&self, t: f64, x: &[f64], kin: &GraspKinematics, tau: &Vector6<f64>, dxdt: &mut [f64], out: &mut PlantOutputs) -> Result<(), SimError>;
+    /// Total mechanical energy (arms and object, kinetic plus potential), J.
+    fn energy(&self, x: &[f64]) -> Result<f64, SimError>;
+}

@@ -1,0 +1,228 @@
+//! A scenario: every parameter of one experiment, as plain serde data. The
+//! defaults are the reference scenario of MODEL.md section 5, so a partial
+//! scenario takes the reference value for whatever it leaves out.
+//! [`Scenario::build`] validates it (errors name the field, the value and what
+//! was expected) and assembles the model, plant and controller. No I/O here:
+//! reading and writing files is the command line's job.
+
+use serde::{Deserialize, Serialize};
+
+use crate::arm::Link;
+use crate::control::nominal::Variant;
+use crate::model::Elbow;
+
+/// One experiment, fully described.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scenario {
+    /// A short name, used for output folders ("paper").
+    pub name: String,
+    /// g, m/s², along −Y (9.8).
+    pub gravity: f64,
+    /// The two arms.
+    pub arms: ArmsSpec,
+    /// The held object.
+    pub object: ObjectSpec,
+    /// Where the tips hold the object.
+    pub grasp: GraspSpec,
+    /// The planned path.
+    pub trajectory: TrajectorySpec,
+    /// The controller's model error.
+    pub model: ModelSpec,
+    /// Which plant.
+    pub plant: PlantSpec,
+    /// Which controller, and its gains.
+    pub controller: ControllerSpec,
+    /// Integration.
+    pub sim: SimSpec,
+}
+
+/// Arm 1 (left) and arm 2 (right).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ArmsSpec {
+    /// Arm 1, on the object's left face.
+    pub left: ArmSpec,
+    /// Arm 2, on the object's right face.
+    pub right: ArmSpec,
+}
+
+/// One planar arm.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ArmSpec {
+    /// Position of joint 1, m.
+    pub base: [f64; 2],
+    /// Inverse-kinematics branch: the sign of q_2 ("negative" for arm 1, "positive" for arm 2).
+    pub elbow: Elbow,
+    /// Links from base to tip (3 for the rigid grasp).
+    pub links: Vec<Link>,
+}
+
+/// The object (a rectangle).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectSpec {
+    /// M, kg (1.0).
+    pub mass: f64,
+    /// L, the face-to-face width between the contacts, m (0.5).
+    pub width: f64,
+    /// h, m (0.5).
+    pub height: f64,
+    /// J about the centre, kg m²; omitted: the rectangle's M (L² + h²) / 12.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inertia: Option<f64>,
+}
+
+/// The grasp.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GraspSpec {
+    /// Y_1, Y_2: contact offsets along the object's n axis, m (0, 0).
+    pub offsets: [f64; 2],
+    /// α_1, α_2: tip angle relative to the object, rad (0, π).
+    pub tip_angles: [f64; 2],
+}
+
+/// The rest-to-rest quintic path.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrajectorySpec {
+    /// z0 = (x, y, θ), m and rad ((0.54, 1.4, 0)).
+    pub start: [f64; 3],
+    /// zf, m and rad ((1.2, 1.9, π/9)).
+    pub end: [f64; 3],
+    /// T, s (2.05902); the pose is held after T.
+    pub duration: f64,
+}
+
+/// The controller's model error.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelSpec {
+    /// The controller's masses and inertias are the plant's divided by (1 + deviation); > −1 (0.3).
+    pub deviation: f64,
+}
+
+/// Which plant the controller drives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PlantKind {
+    /// Tips welded to the object (MODEL.md section 3).
+    Rigid,
+}
+
+/// The plant.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlantSpec {
+    /// "rigid".
+    pub kind: PlantKind,
+    /// A pose where σ_min(J_i) falls below this ends the run, m (1e-3).
+    pub sigma_min: f64,
+}
+
+/// Which controller.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ControllerKind {
+    /// Eq. (19): f0 + Ŵᵀh + J_Bᵀ F^d + K_s ξ.
+    Paper,
+    /// Eq. (19) without the network.
+    PaperNoNn,
+    /// Eq. (14): f0 + K_s ξ.
+    Eq14,
+    /// Computed torque with the exact model.
+    ComputedTorque,
+    /// τ = 0.
+    Passive,
+}
+
+impl ControllerKind {
+    /// Every kind, as written in a scenario.
+    pub const ALL: [&'static str; 5] = ["paper", "paper-no-nn", "eq14", "computed-torque", "passive"];
+}
+
+/// The controller.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerSpec {
+    /// One of paper, paper-no-nn, eq14, computed-torque, passive.
+    pub kind: ControllerKind,
+    /// f0's model: "paper" (eq. 8 as printed) or "split" (arms only).
+    pub variant: Variant,
+    /// Gains.
+    pub gains: GainsSpec,
+    /// The RBF network.
+    pub rbf: RbfSpec,
+}
+
+/// Diagonal gains.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GainsSpec {
+    /// K_s (15 × 6).
+    pub ks: [f64; 6],
+    /// Λ, 1/s (350 × 3).
+    pub lambda: [f64; 3],
+    /// γ, 1/s ((0.3, 5, 0.5)).
+    pub gamma: [f64; 3],
+    /// Γ₀ ((10, 10)).
+    pub gamma0: [f64; 2],
+}
+
+/// The RBF network of eqs. (20)–(22).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RbfSpec {
+    /// m, hidden nodes (50).
+    pub nodes: usize,
+    /// First centre along the diagonal (−2).
+    pub centre_min: f64,
+    /// Last centre along the diagonal (2).
+    pub centre_max: f64,
+    /// b, the Gaussian width (10).
+    pub width: f64,
+    /// Γ, the learning rate (2).
+    pub rate: f64,
+    /// Every entry of Ŵ(0) (6).
+    pub w0: f64,
+}
+
+/// Integration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimSpec {
+    /// Fixed RK4 step, s (1e-3).
+    pub dt: f64,
+    /// Simulated time, s (3).
+    pub duration: f64,
+    /// The plant starts at z_d(0) + this offset, at rest, m and rad ((0, 0, 0)).
+    pub initial_offset: [f64; 3],
+}
+
+impl Default for Scenario {
+    fn default() -> Self {
+        let links = || vec![Link::uniform_rod(1.0, 1.5), Link::uniform_rod(0.8, 1.2), Link::uniform_rod(0.6, 1.0)];
+        Self {
+            name: "paper".into(),
+            gravity: 9.8,
+            arms: ArmsSpec {
+                left: ArmSpec { base: [0.0, 0.8], elbow: Elbow::Negative, links: links() },
+                right: ArmSpec { base: [1.08, 0.8], elbow: Elbow::Positive, links: links() },
+            },
+            object: ObjectSpec { mass: 1.0, width: 0.5, height: 0.5, inertia: None },
+            grasp: GraspSpec { offsets: [0.0, 0.0], tip_angles: [0.0, std::f64::consts::PI] },
+            trajectory: TrajectorySpec { start: [0.54, 1.4, 0.0], end: [1.2, 1.9, std::f64::consts::PI / 9.0], duration: 2.05902 },
+            model: ModelSpec { deviation: 0.3 },
+            plant: PlantSpec { kind: PlantKind::Rigid, sigma_min: crate::plant::rigid::DEFAULT_SIGMA_THRESHOLD },
+            controller: ControllerSpec {
+                kind: ControllerKind::Paper,
+                variant: Variant::Paper,
+                gains: GainsSpec { ks: [15.0; 6], lambda: [350.0; 3], gamma: [0.3, 5.0, 0.5], gamma0: [10.0, 10.0] },
+                rbf: RbfSpec { nodes: 50, centre_min: -2.0, centre_max: 2.0, width: 10.0, rate: 2.0, w0: 6.0 },
+            },
+            sim: SimSpec { dt: 1e-3, duration: 3.0, initial_offset: [0.0; 3] },
+        }
+    }
+}

@@ -1,0 +1,93 @@
+//! The planned path of the object: a rest-to-rest quintic in `(x, y, θ)`
+//! (the paper's section 4 trajectory, unrounded; MODEL.md rows 10 and 5).
+//!
+//! `z_d(t) = z0 + (zf − z0) (10 s³ − 15 s⁴ + 6 s⁵)`, `s = t / T`, held at `zf` after `T`.
+
+use nalgebra::Vector3;
+
+use crate::error::{finite, positive, ParamError};
+
+/// Desired pose, velocity and acceleration at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reference {
+    /// z_d = (x_d, y_d, θ_d).
+    pub z: Vector3<f64>,
+    /// ż_d.
+    pub zd: Vector3<f64>,
+    /// z̈_d.
+    pub zdd: Vector3<f64>,
+}
+
+/// A rest-to-rest quintic from `z0` to `zf` over `T` seconds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Quintic {
+    z0: Vector3<f64>,
+    zf: Vector3<f64>,
+    duration: f64,
+}
+
+impl Quintic {
+    /// Validates and builds the path (`duration` = T > 0, s).
+    pub fn new(z0: Vector3<f64>, zf: Vector3<f64>, duration: f64) -> Result<Self, ParamError> {
+        for i in 0..3 {
+            finite(&format!("trajectory.start[{i}]"), z0[i], "m or rad")?;
+            finite(&format!("trajectory.end[{i}]"), zf[i], "m or rad")?;
+        }
+        positive("trajectory.duration", duration, "s")?;
+        Ok(Self { z0, zf, duration })
+    }
+
+    /// Start pose.
+    pub fn start(&self) -> Vector3<f64> {
+        self.z0
+    }
+    /// End pose.
+    pub fn end(&self) -> Vector3<f64> {
+        self.zf
+    }
+    /// T, s.
+    pub fn duration(&self) -> f64 {
+        self.duration
+    }
+
+    /// The reference at time `t` (held at the end pose for `t ≥ T`, at the start for `t ≤ 0`).
+    pub fn at(&self, t: f64) -> Reference {
+        let big_t = self.duration;
+        let s = (t / big_t).clamp(0.0, 1.0);
+        let (p, dp, ddp) = if t <= 0.0 || t >= big_t {
+            (if t >= big_t { 1.0 } else { 0.0 }, 0.0, 0.0)
+        } else {
+            let s2 = s * s;
+            let s3 = s2 * s;
+            (s3 * (10.0 - 15.0 * s + 6.0 * s2), 30.0 * s2 * (1.0 - 2.0 * s + s2) / big_t, 60.0 * s * (1.0 - 3.0 * s + 2.0 * s2) / (big_t * big_t))
+        };
+        let d = self.zf - self.z0;
+        Reference { z: self.z0 + d * p, zd: d * dp, zdd: d * ddp }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn matches_paper_coefficients_and_is_rest_to_rest() {
+        let q = Quintic::new(Vector3::new(0.54, 1.4, 0.0), Vector3::new(1.2, 1.9, std::f64::consts::PI / 9.0), 2.05902).unwrap();
+        // the paper's printed x(t) = 0.54 + 0.7561 t³ − 0.5508 t⁴ + 0.107 t⁵ (rounded)
+        for t in [0.3f64, 1.0, 1.7] {
+            let x = 0.54 + 0.7561 * t * t * t - 0.5508 * t.powi(4) + 0.107 * t.powi(5);
+            assert!((q.at(t).z.x - x).abs() < 2e-3, "t={t}");
+        }
+        let end = q.at(2.05902);
+        assert!((end.z - Vector3::new(1.2, 1.9, std::f64::consts::PI / 9.0)).norm() < 1e-12);
+        assert!(end.zd.norm() < 1e-12 && q.at(0.0).zd.norm() == 0.0);
+        // velocity and acceleration are the derivatives of the pose
+        let h = 1e-6;
+        for &t in &[0.2, 1.0, 1.9] {
+            let fd = (q.at(t + h).z - q.at(t - h).z) / (2.0 * h);
+            assert!((fd - q.at(t).zd).norm() < 1e-8);
+            let fdd = (q.at(t + h).zd - q.at(t - h).zd) / (2.0 * h);
+            assert!((fdd - q.at(t).zdd).norm() < 1e-7);
+        }
+    }
+}

@@ -1,0 +1,62 @@
+//! Grasp identities on random object poses and feasible arm configurations:
+//! Lemma 1 (Aᵀ J_Bᵀ = E), E E⁺ = I, internal forces in the null space of E,
+//! the inverse kinematics, and q̇ = A ż, q̈ = A z̈ + Ȧ ż against differences.
+
+use dualarm::model::GraspKinematics;
+use dualarm::Scenario;
+use nalgebra::{Matrix3, Vector3};
+use proptest::prelude::*;
+
+fn reference_pose() -> impl Strategy<Value = (Vector3<f64>, Vector3<f64>)> {
+    // poses along and around the reference path, velocities of path size
+    (0.45f64..1.25, 1.3f64..1.95, -0.2f64..0.5, proptest::array::uniform3(-1.0f64..1.0)).prop_map(|(x, y, th, v)| (Vector3::new(x, y, th), Vector3::from(v)))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    #[test]
+    fn lemma_1_and_pseudo_inverse((z, zd) in reference_pose(), y1 in -0.2f64..0.2, y2 in -0.2f64..0.2) {
+        let mut sc = Scenario::default();
+        sc.grasp.offsets = [y1, y2];
+        let model = sc.dual_arm().unwrap();
+        let Ok(q) = model.joint_angles(&z) else { return Ok(()) };
+        let Ok(kin) = GraspKinematics::new(&model, &z, &zd, q, 1e-3) else { return Ok(()) };
+        let e = model.grasp.grasp_matrix(z.z);
+        let jbt = model.grasp.force_jacobian_t(z.z, &kin.j);
+        let mut at = nalgebra::SMatrix::<f64, 3, 6>::zeros();
+        at.fixed_view_mut::<3, 3>(0, 0).copy_from(&kin.a[0].transpose());
+        at.fixed_view_mut::<3, 3>(0, 3).copy_from(&kin.a[1].transpose());
+        prop_assert!((at * jbt - e).norm() < 1e-9, "Lemma 1: {}", at * jbt - e);
+        let ep = model.grasp.grasp_matrix_pinv(z.z);
+        prop_assert!((e * ep - Matrix3::identity()).norm() < 1e-12);
+        prop_assert!((at * jbt * ep - Matrix3::identity()).norm() < 1e-9);
+        let n = model.grasp.internal_force();
+        prop_assert!((e * n).norm() < 1e-12);
+        prop_assert!(n[0] > 0.0 && n[2] > 0.0);
+        // inverse kinematics puts each tip on its contact
+        for i in 0..2 {
+            let tip = model.arms[i].tip_pose(&q[i]);
+            prop_assert!((tip - model.grasp.tip_pose(i, &z)).norm() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn a_maps_velocities_and_accelerations((z, zd) in reference_pose(), zdd in proptest::array::uniform3(-2.0f64..2.0)) {
+        let model = Scenario::default().dual_arm().unwrap();
+        let zdd = Vector3::from(zdd);
+        let Ok(q) = model.joint_angles(&z) else { return Ok(()) };
+        let Ok(kin) = GraspKinematics::new(&model, &z, &zd, q, 1e-2) else { return Ok(()) };
+        // along z(t) = z + ż t + ½ z̈ t², q(t) by inverse kinematics
+        let h = 1e-5;
+        let at = |t: f64| model.joint_angles(&(z + zd * t + 0.5 * zdd * t * t)).unwrap();
+        let (qp, qm) = (at(h), at(-h));
+        for i in 0..2 {
+            let qd_fd = (qp[i] - qm[i]) / (2.0 * h);
+            prop_assert!((qd_fd - kin.qd[i]).norm() < 1e-6 * (1.0 + kin.qd[i].norm()));
+            let qdd_fd = (qp[i] - 2.0 * q[i] + qm[i]) / (h * h);
+            let qdd = kin.a[i] * zdd + kin.a_dot[i] * zd;
+            prop_assert!((qdd_fd - qdd).norm() < 1e-3 * (1.0 + qdd.norm()), "arm {i}: {qdd_fd} vs {qdd}");
+        }
+    }
+}
