@@ -208,12 +208,24 @@ pub struct Summary {
     pub max_abs_torque: f64,
     /// Number of samples (steps taken).
     pub steps: usize,
+    /// max_t |λ_i| / (μ f_i): > 1 means contact i needs more friction than it has
+    /// (NaN on the rigid grasp, which has no friction law).
+    pub max_friction_ratio: [f64; 2],
+    /// max_t |slip_i| along the face, m (0 on the rigid grasp).
+    pub max_slip: [f64; 2],
+    /// max_t gap_i, the pad's separation from its face, m (0 on the rigid grasp).
+    pub max_gap: [f64; 2],
+    /// Time of the first sample at which the object was no longer held, s.
+    pub dropped_at: Option<f64>,
 }
 
 impl Summary {
     /// Summarises the samples of a run.
     pub fn of(samples: &[Sample]) -> Self {
         let mut s = Summary { min_normal_force: [f64::INFINITY; 2], steps: samples.len(), ..Default::default() };
+        let col = |name: &str| column(name).unwrap_or(0);
+        let (ir, islip, igap, iheld, itime) = (col("friction_ratio1"), col("slip1"), col("gap1"), col("held"), col("t"));
+        let mut ratio = [f64::NEG_INFINITY; 2];
         let ie = column("e_x").unwrap_or(0);
         let (if1, if2) = (column("f1").unwrap_or(0), column("f2").unwrap_or(0));
         let it = column("tau1").unwrap_or(0);
@@ -226,7 +238,17 @@ impl Summary {
             for k in 0..6 {
                 s.max_abs_torque = s.max_abs_torque.max(row.0[it + k].abs());
             }
+            for i in 0..2 {
+                // NaN (no friction law) stays NaN: f64::max ignores it, so track it apart
+                ratio[i] = if row.0[ir + i].is_nan() { f64::NAN } else { ratio[i].max(row.0[ir + i]) };
+                s.max_slip[i] = s.max_slip[i].max(row.0[islip + i].abs());
+                s.max_gap[i] = s.max_gap[i].max(row.0[igap + i]);
+            }
+            if s.dropped_at.is_none() && row.0[iheld] == 0.0 {
+                s.dropped_at = Some(row.0[itime]);
+            }
         }
+        s.max_friction_ratio = ratio.map(|r| if r == f64::NEG_INFINITY { f64::NAN } else { r });
         if let Some(last) = samples.last() {
             for k in 0..3 {
                 s.final_abs_error[k] = last.0[ie + k].abs();

@@ -1,0 +1,80 @@
+//! The control step and the whole stepping loop perform no heap allocation
+//! after set-up (a counting global allocator).
+
+use std::alloc::{GlobalAlloc, Layout, System as SystemAlloc};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use dualarm::control::Controller;
+use dualarm::plant::Plant;
+use dualarm::record::Recorder;
+use dualarm::sim::{rk4::Rk4, System};
+use dualarm::Scenario;
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { SystemAlloc.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { SystemAlloc.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { SystemAlloc.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations_during(f: impl FnOnce()) -> usize {
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    f();
+    ALLOCATIONS.load(Ordering::SeqCst) - before
+}
+
+// One test function: the counter is global, and tests in one binary run in parallel threads.
+#[test]
+fn control_step_and_stepping_loop_do_not_allocate() {
+    for kind in ["paper", "paper-no-nn", "eq14", "computed-torque", "passive"] {
+        let mut sc = Scenario::default();
+        sc.controller.kind = serde_plain(kind);
+        let ex = sc.build().unwrap();
+        let mut sys = ex.system.clone();
+        let np = sys.plant_dim();
+        let kin = sys.plant.measure(0.0, &ex.x0[..np]).unwrap();
+        let r = sys.trajectory.at(0.1);
+        let mut dstate = vec![0.0; sys.controller.state_dim()];
+        let xc = ex.x0[np..].to_vec();
+        let n = allocations_during(|| {
+            for k in 0..100 {
+                let out = sys.controller.control(k as f64 * 1e-3, &kin, &r, &xc, &mut dstate);
+                std::hint::black_box(out);
+            }
+        });
+        assert_eq!(n, 0, "{kind}: the control step allocated {n} times");
+
+        let mut rk = Rk4::new(sys.dim());
+        let mut x = ex.x0.clone();
+        // a passive fall leaves the workspace after ~0.75 s: stop it before
+        let steps = if kind == "passive" { 500 } else { ex.steps };
+        let mut rec = Recorder::with_capacity(steps);
+        let n = allocations_during(|| {
+            for k in 0..steps {
+                rk.step_observed(&mut sys, k as f64 * ex.dt, &mut x, ex.dt, &mut rec).unwrap();
+            }
+        });
+        assert_eq!(rec.samples.len(), steps);
+        assert_eq!(n, 0, "{kind}: the stepping loop allocated {n} times");
+    }
+}
+
+fn serde_plain<T: serde::de::DeserializeOwned>(s: &str) -> T {
+    use serde::de::IntoDeserializer;
+    let d: serde::de::value::StrDeserializer<serde::de::value::Error> = s.into_deserializer();
+    T::deserialize(d).unwrap()
+}
