@@ -8,7 +8,7 @@ use crate::error::SimError;
 use crate::model::GraspKinematics;
 use crate::plant::{Plant, PlantOutputs};
 use crate::sim::System;
-use crate::trajectory::{Quintic, Reference};
+use crate::trajectory::{Path, Reference};
 
 /// Everything computed at the last evaluation of the closed loop.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -33,16 +33,16 @@ pub struct ClosedLoop<P, C> {
     /// The controller.
     pub controller: C,
     /// The planned path.
-    pub trajectory: Quintic,
+    pub trajectory: Path,
     plant_dim: usize,
     last: Option<StepOutputs>,
 }
 
 impl<P: Plant, C: Controller> ClosedLoop<P, C> {
     /// Connects `plant`, `controller` and `trajectory`.
-    pub fn new(plant: P, controller: C, trajectory: Quintic) -> Self {
+    pub fn new(plant: P, controller: C, trajectory: impl Into<Path>) -> Self {
         let plant_dim = plant.state_dim();
-        Self { plant, controller, trajectory, plant_dim, last: None }
+        Self { plant, controller, trajectory: trajectory.into(), plant_dim, last: None }
     }
 
     /// Length of the plant's part of the state.

@@ -66,6 +66,72 @@ impl Quintic {
     }
 }
 
+/// A periodic path `z_d(t) = c + a ⊙ (1 − cos ω t)`: starts at `c` at rest and
+/// keeps accelerating in every axis, so it excites the object model's
+/// parameters persistently (MODEL.md section 4: a test of σ̂₀'s convergence).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Oscillation {
+    centre: Vector3<f64>,
+    amplitude: Vector3<f64>,
+    omega: f64,
+}
+
+impl Oscillation {
+    /// `omega` ω > 0, rad/s; `amplitude` a per axis, m and rad.
+    pub fn new(centre: Vector3<f64>, amplitude: Vector3<f64>, omega: f64) -> Result<Self, ParamError> {
+        for i in 0..3 {
+            finite(&format!("trajectory.start[{i}]"), centre[i], "m or rad")?;
+            finite(&format!("trajectory.amplitude[{i}]"), amplitude[i], "m or rad")?;
+        }
+        positive("trajectory.omega", omega, "rad/s")?;
+        Ok(Self { centre, amplitude, omega })
+    }
+
+    /// The reference at time `t`.
+    pub fn at(&self, t: f64) -> Reference {
+        let (s, c) = (self.omega * t).sin_cos();
+        let w = self.omega;
+        Reference { z: self.centre + self.amplitude * (1.0 - c), zd: self.amplitude * (w * s), zdd: self.amplitude * (w * w * c) }
+    }
+}
+
+/// Any planned path a closed loop can follow.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Path {
+    /// The paper's rest-to-rest quintic.
+    Quintic(Quintic),
+    /// A persistently exciting oscillation.
+    Oscillation(Oscillation),
+}
+
+impl Path {
+    /// The reference at time `t`.
+    #[inline]
+    pub fn at(&self, t: f64) -> Reference {
+        match self {
+            Path::Quintic(q) => q.at(t),
+            Path::Oscillation(o) => o.at(t),
+        }
+    }
+
+    /// The pose at t = 0.
+    pub fn start(&self) -> Vector3<f64> {
+        self.at(0.0).z
+    }
+}
+
+impl From<Quintic> for Path {
+    fn from(q: Quintic) -> Self {
+        Path::Quintic(q)
+    }
+}
+
+impl From<Oscillation> for Path {
+    fn from(o: Oscillation) -> Self {
+        Path::Oscillation(o)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -78,6 +144,13 @@ mod tests {
             let x = 0.54 + 0.7561 * t * t * t - 0.5508 * t.powi(4) + 0.107 * t.powi(5);
             assert!((q.at(t).z.x - x).abs() < 2e-3, "t={t}");
         }
+        let osc = Oscillation::new(Vector3::new(0.6, 1.5, 0.0), Vector3::new(0.05, 0.1, 0.2), 3.0).unwrap();
+        for t in [0.0, 0.4, 2.2] {
+            let h = 1e-6;
+            assert!(((osc.at(t + h).z - osc.at(t - h).z) / (2.0 * h) - osc.at(t).zd).norm() < 1e-8);
+            assert!(((osc.at(t + h).zd - osc.at(t - h).zd) / (2.0 * h) - osc.at(t).zdd).norm() < 1e-7);
+        }
+        assert_eq!(osc.at(0.0).zd.norm(), 0.0);
         let end = q.at(2.05902);
         assert!((end.z - Vector3::new(1.2, 1.9, std::f64::consts::PI / 9.0)).norm() < 1e-12);
         assert!(end.zd.norm() < 1e-12 && q.at(0.0).zd.norm() == 0.0);
