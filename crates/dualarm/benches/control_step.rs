@@ -1,0 +1,29 @@
+//! The paper controller's step, eq. (19) (`Controller::control` of the
+//! reference scenario's `paper` controller) at a state on the reference path.
+//! Goal: < 0.3 µs median on one core.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use dualarm::control::Controller;
+use dualarm::plant::Plant;
+use std::hint::black_box;
+
+mod common;
+
+fn bench(c: &mut Criterion) {
+    let (ex, x) = common::reference_state();
+    let mut sys = ex.system.clone();
+    let np = sys.plant_dim();
+    let kin = sys.plant.measure(common::T_STATE, &x[..np]).unwrap();
+    let r = sys.trajectory.at(common::T_STATE);
+    let xc = x[np..].to_vec();
+    let mut dstate = vec![0.0; xc.len()];
+    c.bench_function("control_step/paper", |b| {
+        b.iter(|| {
+            let out = sys.controller.control(black_box(common::T_STATE), black_box(&kin), black_box(&r), black_box(&xc), &mut dstate);
+            black_box(out)
+        })
+    });
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
