@@ -1,0 +1,267 @@
+//! The report page: one self-contained HTML file (inline style, SVG figures,
+//! animation data and script; nothing is fetched) for a run or a comparison.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use serde_json::{json, Value};
+
+use super::animation::{run_animation, script_json, MAX_FRAMES};
+use super::data::RunData;
+use super::plot::{Figure, Rendered};
+
+const CSS: &str = include_str!("report.css");
+const SCRIPT: &str = include_str!("animation.js");
+/// Captures script errors and `console.error` before anything else runs, for the page's self-test.
+const CAPTURE: &str = "window.__reportErrors=[];window.addEventListener('error',function(e){window.__reportErrors.push(String(e.message||e))});\
+(function(){var c=console.error;console.error=function(){window.__reportErrors.push(Array.prototype.join.call(arguments,' '));return c.apply(console,arguments)}})();";
+
+/// The paper's largest tracking errors (Figs. 4–6): x 5 mm, y 0.6 mm, θ 0.015 rad.
+pub const PAPER_MAX_ERROR: [f64; 3] = [5e-3, 0.6e-3, 0.015];
+
+/// Escapes text for HTML.
+pub fn esc(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// A number for a table: fixed decimals, "—" when not finite.
+fn num(v: f64, decimals: usize) -> String {
+    if v.is_finite() {
+        format!("{v:.decimals$}")
+    } else if v.is_nan() {
+        "—".into()
+    } else {
+        format!("{v}")
+    }
+}
+
+fn head(title: &str) -> String {
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>{}</title>\n<script>{CAPTURE}</script>\n<style>\n{CSS}</style>\n</head>\n<body>\n",
+        esc(title)
+    )
+}
+
+fn tail(animation: &Value) -> String {
+    format!(
+        "<pre id=\"selftest-result\" hidden></pre>\n<script type=\"application/json\" id=\"run-data\">{}</script>\n<script>\n{SCRIPT}</script>\n</body>\n</html>\n",
+        script_json(animation)
+    )
+}
+
+fn animation_section(select: bool) -> String {
+    let mut s = String::from("<section id=\"animation\">\n<h2>Animation</h2>\n");
+    s.push_str(
+        "<p class=\"note\">Drawn from the run's recorded joint angles and object pose. The desired pose z_d is the dashed ghost; \
+         arrows are the forces the contacts apply to the object: <span class=\"k-normal\">normal f_i</span> along the face normal \
+         (into the object when it presses) and <span class=\"k-tangent\">tangential λ_i</span> along the face.</p>\n",
+    );
+    s.push_str("<canvas id=\"scene\" width=\"960\" height=\"600\"></canvas>\n<div class=\"controls\">\n<button id=\"play\" type=\"button\">Play</button>\n");
+    s.push_str("<input id=\"slider\" type=\"range\" min=\"0\" max=\"0\" value=\"0\" step=\"1\" aria-label=\"time\">\n<span id=\"time\">t = 0.000 s</span>\n");
+    s.push_str("<label>speed <select id=\"speed\"><option value=\"0.25\">0.25×</option><option value=\"0.5\">0.5×</option><option value=\"1\" selected>1×</option><option value=\"2\">2×</option></select></label>\n");
+    if select {
+        s.push_str("<label>variant <select id=\"variant\"></select></label>\n");
+    }
+    s.push_str("</div>\n</section>\n");
+    s
+}
+
+fn figures_section(figs: &[Figure], rendered: &[Rendered]) -> String {
+    let mut s = String::from("<section id=\"figures\">\n<h2>Figures</h2>\n");
+    for (fig, r) in figs.iter().zip(rendered) {
+        let png = file_name(&r.png);
+        let svg = file_name(&r.svg_path);
+        let _ = write!(
+            s,
+            "<figure id=\"fig-{}\">\n{}\n<figcaption>{} <span class=\"files\">(<a href=\"{}\">PNG</a>, <a href=\"{}\">SVG</a>)</span></figcaption>\n</figure>\n",
+            esc(&fig.stem),
+            r.svg,
+            esc(&fig.caption),
+            esc(&png),
+            esc(&svg)
+        );
+    }
+    s.push_str("</section>\n");
+    s
+}
+
+fn file_name(p: &Path) -> String {
+    p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()
+}
+
+/// What the run was: scenario name, controller, plant and model error.
+fn describe(run: &RunData) -> String {
+    let sc = &run.scenario;
+    let kind = serde_json::to_value(sc.controller.kind).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default();
+    let plant = serde_json::to_value(sc.plant.kind).ok().and_then(|v| v.as_str().map(String::from)).unwrap_or_default();
+    format!(
+        "scenario <b>{}</b> · controller <b>{}</b> · plant <b>{}</b> · model deviation {:.0} % · dt = {} s · {} steps ({} s)",
+        esc(&sc.name),
+        esc(&kind),
+        esc(&plant),
+        100.0 * sc.model.deviation,
+        sc.sim.dt,
+        run.len(),
+        num(run.t()[run.len() - 1], 3)
+    )
+}
+
+fn status_line(run: &RunData) -> String {
+    let status = run.summary_str("status").unwrap_or_else(|| "unknown (no summary.json)".into());
+    let mut s = format!("<p class=\"status\">status: <b>{}</b>", esc(&status));
+    if let Some(err) = run.summary_str("error") {
+        let _ = write!(s, " — {}", esc(&err));
+    }
+    if let Some(w) = run.summary_f64("wall_time_s") {
+        let _ = write!(s, " · wall time {} s", num(w, 3));
+    }
+    s.push_str("</p>\n");
+    s
+}
+
+/// The summary against the paper's numbers, measured from the time series.
+fn summary_table(run: &RunData) -> String {
+    let mut s = String::from(
+        "<table class=\"summary\">\n<thead><tr><th>quantity</th><th>this run</th><th>paper (reference scenario)</th><th></th></tr></thead>\n<tbody>\n",
+    );
+    let rows = [("max |e_x|", "e_x", 1e3, "mm", 3), ("max |e_y|", "e_y", 1e3, "mm", 4), ("max |e_θ|", "e_theta", 1.0, "rad", 5)];
+    for (k, (label, col, scale, unit, d)) in rows.iter().enumerate() {
+        let v = run.max_abs(col);
+        let paper = PAPER_MAX_ERROR[k];
+        let verdict = if !v.is_finite() {
+            "<td class=\"bad\">no finite value</td>".to_string()
+        } else if v <= paper {
+            format!("<td class=\"good\">within ({:.0} % of the paper's)</td>", 100.0 * v / paper)
+        } else {
+            format!("<td class=\"bad\">{:.2}× the paper's</td>", v / paper)
+        };
+        let _ = writeln!(s, "<tr><td>{label}</td><td>{} {unit}</td><td>{} {unit}</td>{verdict}</tr>", num(v * scale, *d), num(paper * scale, *d));
+    }
+    let last = run.len() - 1;
+    let fin = ["e_x", "e_y", "e_theta"].map(|c| run.col(c)[last].abs());
+    let _ = writeln!(
+        s,
+        "<tr><td>final |e| (x, y, θ)</td><td>{} mm, {} mm, {} rad</td><td>no steady-state error</td><td></td></tr>",
+        num(fin[0] * 1e3, 4),
+        num(fin[1] * 1e3, 4),
+        num(fin[2], 5)
+    );
+    let _ = writeln!(
+        s,
+        "<tr><td>min normal force (f1, f2)</td><td>{} N, {} N</td><td>—</td><td>{}</td></tr>",
+        num(run.min("f1"), 3),
+        num(run.min("f2"), 3),
+        if run.min("f1").min(run.min("f2")) < 0.0 { "a contact pulls (needs a rigid grasp)" } else { "both contacts press" }
+    );
+    let tau = (1..=6).map(|k| run.max_abs(&format!("tau{k}"))).fold(0.0, f64::max);
+    let _ = writeln!(s, "<tr><td>max |τ|</td><td>{} N m</td><td>—</td><td></td></tr>", num(tau, 3));
+    s.push_str("</tbody>\n</table>\n");
+    s.push_str(&summary_details(&run.summary));
+    s
+}
+
+/// Every scalar of `summary.json`, flattened (`max_abs_error.x`).
+fn summary_details(v: &Value) -> String {
+    let mut rows = Vec::new();
+    flatten("", v, &mut rows);
+    if rows.is_empty() {
+        return String::new();
+    }
+    let mut s = String::from("<details><summary>all fields of summary.json</summary>\n<table class=\"fields\">\n");
+    for (k, v) in rows {
+        let _ = writeln!(s, "<tr><td>{}</td><td>{}</td></tr>", esc(&k), esc(&v));
+    }
+    s.push_str("</table>\n</details>\n");
+    s
+}
+
+fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
+    match v {
+        Value::Object(map) => {
+            for (k, x) in map {
+                let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+                flatten(&key, x, out);
+            }
+        }
+        Value::Array(items) => {
+            for (i, x) in items.iter().enumerate() {
+                flatten(&format!("{prefix}[{i}]"), x, out);
+            }
+        }
+        Value::Null if prefix.is_empty() => {}
+        Value::String(s) => out.push((prefix.into(), s.clone())),
+        other => out.push((prefix.into(), other.to_string())),
+    }
+}
+
+/// The report page of one run.
+pub fn run_page(run: &RunData, figs: &[Figure], rendered: &[Rendered]) -> String {
+    let name = &run.scenario.name;
+    let mut s = head(&format!("dualarm report: {name}"));
+    let _ = write!(s, "<header>\n<h1>dualarm run: {}</h1>\n<p>{}</p>\n{}</header>\n", esc(name), describe(run), status_line(run));
+    s.push_str("<section id=\"summary\">\n<h2>Summary against the paper</h2>\n");
+    s.push_str(&summary_table(run));
+    s.push_str("</section>\n");
+    s.push_str(&animation_section(false));
+    s.push_str(&figures_section(figs, rendered));
+    s.push_str(&tail(&json!({ "runs": [run_animation(name, run, MAX_FRAMES)] })));
+    s
+}
+
+/// The report page of a comparison: a table of the variants, the overlays, and an animation of each.
+pub fn compare_page(dir: &Path, runs: &[(String, RunData)], paths: &[(String, PathBuf)], figs: &[Figure], rendered: &[Rendered]) -> String {
+    let mut s = head("dualarm comparison");
+    let _ = write!(s, "<header>\n<h1>dualarm comparison: {} variants</h1>\n</header>\n", runs.len());
+    s.push_str("<section id=\"summary\">\n<h2>Variants against the paper</h2>\n<table class=\"summary\">\n<thead><tr><th>variant</th><th>status</th>");
+    s.push_str("<th>max |e_x| [mm]</th><th>max |e_y| [mm]</th><th>max |e_θ| [rad]</th><th>min f1 [N]</th><th>min f2 [N]</th><th>max |τ| [N m]</th><th>report</th></tr></thead>\n<tbody>\n");
+    let _ = writeln!(
+        s,
+        "<tr class=\"paper\"><td>paper (reference scenario)</td><td></td><td>{}</td><td>{}</td><td>{}</td><td>—</td><td>—</td><td>—</td><td></td></tr>",
+        num(PAPER_MAX_ERROR[0] * 1e3, 3),
+        num(PAPER_MAX_ERROR[1] * 1e3, 4),
+        num(PAPER_MAX_ERROR[2], 5)
+    );
+    for ((label, run), (_, path)) in runs.iter().zip(paths) {
+        let tau = (1..=6).map(|k| run.max_abs(&format!("tau{k}"))).fold(0.0, f64::max);
+        let link = relative_link(dir, &path.join(super::REPORT_FILE));
+        let report = if path.join(super::REPORT_FILE).is_file() { format!("<a href=\"{}\">report</a>", esc(&link)) } else { String::new() };
+        let _ = writeln!(
+            s,
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{report}</td></tr>",
+            esc(label),
+            esc(&run.summary_str("status").unwrap_or_else(|| "unknown".into())),
+            num(run.max_abs("e_x") * 1e3, 3),
+            num(run.max_abs("e_y") * 1e3, 4),
+            num(run.max_abs("e_theta"), 5),
+            num(run.min("f1"), 3),
+            num(run.min("f2"), 3),
+            num(tau, 3)
+        );
+    }
+    s.push_str("</tbody>\n</table>\n</section>\n");
+    s.push_str(&animation_section(true));
+    s.push_str(&figures_section(figs, rendered));
+    let frames = (MAX_FRAMES / runs.len().max(1)).clamp(300, MAX_FRAMES);
+    let anim: Vec<Value> = runs.iter().map(|(label, run)| run_animation(label, run, frames)).collect();
+    s.push_str(&tail(&json!({ "runs": anim })));
+    s
+}
+
+/// `target` relative to `dir` when it lies below it, else its full path.
+fn relative_link(dir: &Path, target: &Path) -> String {
+    match target.strip_prefix(dir) {
+        Ok(rel) => rel.components().map(|c| c.as_os_str().to_string_lossy().into_owned()).collect::<Vec<_>>().join("/"),
+        Err(_) => target.display().to_string(),
+    }
+}

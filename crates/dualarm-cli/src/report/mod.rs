@@ -1,0 +1,179 @@
+//! Figures and the self-contained `report.html` of a run folder or a compare
+//! folder, rebuilt from the files a run leaves behind (`timeseries.csv`,
+//! `summary.json`, `scenario.toml`), never from memory: `dualarm report DIR`
+//! and the report written at the end of `dualarm run` are the same code.
+//!
+//! - [`data`] reads a run folder (columns by header name).
+//! - [`figures`] defines the figures of a run (the paper's Figures 4–7 and
+//!   more) and of a comparison; [`plot`] draws a figure as PNG and SVG.
+//! - [`html`] writes the report page: summary, inline SVG figures and an
+//!   animation drawn by the page's own script ([`animation`] prepares its data).
+
+pub mod animation;
+pub mod data;
+pub mod figures;
+pub mod html;
+pub mod plot;
+
+use std::path::{Path, PathBuf};
+
+pub use data::RunData;
+
+/// What a report wrote: every figure (PNG and SVG) and the page.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReportFiles {
+    /// The figure files, PNG and SVG, in the order of the report.
+    pub figures: Vec<PathBuf>,
+    /// `report.html`.
+    pub html: PathBuf,
+}
+
+/// Why a report could not be written.
+#[derive(Debug, thiserror::Error)]
+pub enum ReportError {
+    /// A file could not be read or written.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// A file's content is not what a run folder holds.
+    #[error("{path}: {message}")]
+    Format {
+        /// The file.
+        path: PathBuf,
+        /// What was wrong, naming the line, field or value.
+        message: String,
+    },
+    /// The folder is neither a run folder nor a compare folder.
+    #[error("{path}: not a run folder (no timeseries.csv) nor a compare folder (no sub-folder holding one)")]
+    NotARunFolder {
+        /// The folder.
+        path: PathBuf,
+    },
+    /// Drawing a figure failed.
+    #[error("figure {file}: {message}")]
+    Plot {
+        /// The figure file.
+        file: PathBuf,
+        /// The plotting library's message.
+        message: String,
+    },
+}
+
+impl ReportError {
+    pub(crate) fn io(path: &Path, source: std::io::Error) -> Self {
+        ReportError::Io { path: path.to_path_buf(), source }
+    }
+    pub(crate) fn format(path: &Path, message: impl Into<String>) -> Self {
+        ReportError::Format { path: path.to_path_buf(), message: message.into() }
+    }
+}
+
+/// Name of the page in a run or compare folder.
+pub const REPORT_FILE: &str = "report.html";
+
+/// Writes the figures and `report.html` of the run folder `dir`.
+pub fn write_run_report(dir: &Path) -> Result<ReportFiles, ReportError> {
+    let run = RunData::load(dir)?;
+    let figs = figures::run_figures(&run);
+    let mut files = Vec::with_capacity(2 * figs.len());
+    let mut rendered = Vec::with_capacity(figs.len());
+    for fig in &figs {
+        let r = plot::render(fig, dir)?;
+        files.push(r.png.clone());
+        files.push(r.svg_path.clone());
+        rendered.push(r);
+    }
+    let page = html::run_page(&run, &figs, &rendered);
+    let html = dir.join(REPORT_FILE);
+    write_atomic(&html, page.as_bytes())?;
+    Ok(ReportFiles { figures: files, html })
+}
+
+/// Writes the overlay figures and `report.html` of a comparison into `dir`:
+/// `runs` are the variants' labels and run folders (each already holding its
+/// `timeseries.csv`, `summary.json` and `scenario.toml`).
+pub fn write_compare_report(dir: &Path, runs: &[(String, PathBuf)]) -> Result<ReportFiles, ReportError> {
+    if runs.is_empty() {
+        return Err(ReportError::NotARunFolder { path: dir.to_path_buf() });
+    }
+    let mut loaded = Vec::with_capacity(runs.len());
+    for (label, path) in runs {
+        loaded.push((label.clone(), RunData::load(path)?));
+    }
+    let figs = figures::compare_figures(&loaded);
+    let mut files = Vec::with_capacity(2 * figs.len());
+    let mut rendered = Vec::with_capacity(figs.len());
+    for fig in &figs {
+        let r = plot::render(fig, dir)?;
+        files.push(r.png.clone());
+        files.push(r.svg_path.clone());
+        rendered.push(r);
+    }
+    let page = html::compare_page(dir, &loaded, runs, &figs, &rendered);
+    let html = dir.join(REPORT_FILE);
+    write_atomic(&html, page.as_bytes())?;
+    Ok(ReportFiles { figures: files, html })
+}
+
+/// What `dualarm report DIR` finds in `dir`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum FolderKind {
+    /// A run folder (it holds `timeseries.csv`).
+    Run,
+    /// A compare folder: its sub-folders holding a run, labelled by their names, sorted.
+    Compare(Vec<(String, PathBuf)>),
+}
+
+/// Tells a run folder from a compare folder (sub-folders that are run folders).
+pub fn detect(dir: &Path) -> Result<FolderKind, ReportError> {
+    let meta = std::fs::metadata(dir).map_err(|e| ReportError::io(dir, e))?;
+    if !meta.is_dir() {
+        return Err(ReportError::format(dir, "not a folder"));
+    }
+    if dir.join(data::TIMESERIES_FILE).is_file() {
+        return Ok(FolderKind::Run);
+    }
+    let mut runs = Vec::new();
+    for entry in std::fs::read_dir(dir).map_err(|e| ReportError::io(dir, e))? {
+        let entry = entry.map_err(|e| ReportError::io(dir, e))?;
+        let path = entry.path();
+        if path.join(data::TIMESERIES_FILE).is_file() {
+            runs.push((entry.file_name().to_string_lossy().into_owned(), path));
+        }
+    }
+    if runs.is_empty() {
+        return Err(ReportError::NotARunFolder { path: dir.to_path_buf() });
+    }
+    runs.sort();
+    Ok(FolderKind::Compare(runs))
+}
+
+/// Rebuilds the report of `dir`, a run folder or a compare folder.
+pub fn rebuild(dir: &Path) -> Result<ReportFiles, ReportError> {
+    match detect(dir)? {
+        FolderKind::Run => write_run_report(dir),
+        FolderKind::Compare(runs) => write_compare_report(dir, &runs),
+    }
+}
+
+/// Writes `bytes` to `path` through a temporary file in the same folder and a rename.
+pub(crate) fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), ReportError> {
+    let tmp = temp_name(path);
+    std::fs::write(&tmp, bytes).map_err(|e| ReportError::io(&tmp, e))?;
+    std::fs::rename(&tmp, path).map_err(|e| ReportError::io(path, e))
+}
+
+/// `dir/.name.tmp-PID.ext`: a hidden sibling that keeps the extension (the PNG
+/// encoder picks its format from it).
+pub(crate) fn temp_name(path: &Path) -> PathBuf {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let (stem, ext) = match name.rsplit_once('.') {
+        Some((s, e)) => (s.to_string(), format!(".{e}")),
+        None => (name.clone(), String::new()),
+    };
+    path.with_file_name(format!(".{stem}.tmp-{}{ext}", std::process::id()))
+}
