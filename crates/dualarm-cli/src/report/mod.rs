@@ -10,6 +10,7 @@
 //!   animation drawn by the page's own script ([`animation`] prepares its data).
 
 pub mod animation;
+pub mod command;
 pub mod data;
 pub mod figures;
 pub mod html;
@@ -128,7 +129,8 @@ pub enum FolderKind {
     Compare(Vec<(String, PathBuf)>),
 }
 
-/// Tells a run folder from a compare folder (sub-folders that are run folders).
+/// Tells a run folder from a compare folder: one whose `comparison.csv` names
+/// its runs, or else whose sub-folders are run folders (sorted by name).
 pub fn detect(dir: &Path) -> Result<FolderKind, ReportError> {
     let meta = std::fs::metadata(dir).map_err(|e| ReportError::io(dir, e))?;
     if !meta.is_dir() {
@@ -136,6 +138,9 @@ pub fn detect(dir: &Path) -> Result<FolderKind, ReportError> {
     }
     if dir.join(data::TIMESERIES_FILE).is_file() {
         return Ok(FolderKind::Run);
+    }
+    if let Some(runs) = listed_runs(dir) {
+        return Ok(FolderKind::Compare(runs));
     }
     let mut runs = Vec::new();
     for entry in std::fs::read_dir(dir).map_err(|e| ReportError::io(dir, e))? {
@@ -150,6 +155,25 @@ pub fn detect(dir: &Path) -> Result<FolderKind, ReportError> {
     }
     runs.sort();
     Ok(FolderKind::Compare(runs))
+}
+
+/// The table `dualarm compare` writes beside its run folders.
+pub const COMPARISON_FILE: &str = "comparison.csv";
+
+/// The runs named in `dir/comparison.csv` (its `run` column, in its order),
+/// when it names at least one run folder.
+fn listed_runs(dir: &Path) -> Option<Vec<(String, PathBuf)>> {
+    let mut reader = csv::Reader::from_path(dir.join(COMPARISON_FILE)).ok()?;
+    let k = reader.headers().ok()?.iter().position(|h| h == "run")?;
+    let mut runs = Vec::new();
+    for record in reader.records() {
+        let name = record.ok()?.get(k)?.to_string();
+        let path = dir.join(&name);
+        if !name.is_empty() && path.join(data::TIMESERIES_FILE).is_file() {
+            runs.push((name, path));
+        }
+    }
+    (!runs.is_empty()).then_some(runs)
 }
 
 /// Rebuilds the report of `dir`, a run folder or a compare folder.
