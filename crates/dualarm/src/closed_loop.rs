@@ -11,7 +11,7 @@ use crate::sim::System;
 use crate::trajectory::{Path, Reference};
 
 /// Everything computed at the last evaluation of the closed loop.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct StepOutputs {
     /// Time, s.
     pub t: f64,
@@ -35,14 +35,17 @@ pub struct ClosedLoop<P, C> {
     /// The planned path.
     pub trajectory: Path,
     plant_dim: usize,
-    last: Option<StepOutputs>,
+    /// The outputs of the last evaluation, written in place (no copy of the
+    /// ~1 kB record per evaluation); meaningful only when `last_valid`.
+    last: StepOutputs,
+    last_valid: bool,
 }
 
 impl<P: Plant, C: Controller> ClosedLoop<P, C> {
     /// Connects `plant`, `controller` and `trajectory`.
     pub fn new(plant: P, controller: C, trajectory: impl Into<Path>) -> Self {
         let plant_dim = plant.state_dim();
-        Self { plant, controller, trajectory: trajectory.into(), plant_dim, last: None }
+        Self { plant, controller, trajectory: trajectory.into(), plant_dim, last: StepOutputs::default(), last_valid: false }
     }
 
     /// Length of the plant's part of the state.
@@ -59,9 +62,9 @@ impl<P: Plant, C: Controller> ClosedLoop<P, C> {
         Ok(x)
     }
 
-    /// The outputs of the last evaluation (None before the first).
+    /// The outputs of the last evaluation (None before the first, and after a failed one).
     pub fn outputs(&self) -> Option<&StepOutputs> {
-        self.last.as_ref()
+        self.last_valid.then_some(&self.last)
     }
 }
 
@@ -73,12 +76,15 @@ impl<P: Plant, C: Controller> System for ClosedLoop<P, C> {
     fn derivative(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), SimError> {
         let (xp, xc) = x.split_at(self.plant_dim);
         let (dxp, dxc) = dxdt.split_at_mut(self.plant_dim);
-        let kin = self.plant.measure(t, xp)?;
-        let reference = self.trajectory.at(t);
-        let control = self.controller.control(t, &kin, &reference, xc, dxc);
-        let mut plant = PlantOutputs::default();
-        self.plant.derivative(t, xp, &kin, &control.tau, dxp, &mut plant)?;
-        self.last = Some(StepOutputs { t, kin, reference, control, plant });
+        self.last_valid = false;
+        let out = &mut self.last;
+        out.t = t;
+        out.kin = self.plant.measure(t, xp)?;
+        out.reference = self.trajectory.at(t);
+        out.control = self.controller.control(t, &out.kin, &out.reference, xc, dxc);
+        out.plant = PlantOutputs::default();
+        self.plant.derivative(t, xp, &out.kin, &out.control.tau, dxp, &mut out.plant)?;
+        self.last_valid = true;
         Ok(())
     }
 }

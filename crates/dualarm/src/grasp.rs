@@ -7,6 +7,8 @@
 
 use nalgebra::{Matrix3, Matrix3x4, Matrix4x3, SMatrix, Vector2, Vector3};
 
+use crate::linalg::SinCos;
+
 /// `(−1)^i` for arm index `idx` = i − 1 (−1 for the left arm, +1 for the right).
 #[inline]
 pub fn side_sign(idx: usize) -> f64 {
@@ -32,7 +34,13 @@ pub struct Grasp {
 impl Grasp {
     /// Contact offset `r_i(θ)` from the object's centre, world frame, m (eq. 1).
     pub fn contact_offset(&self, idx: usize, theta: f64) -> Vector2<f64> {
-        let (s, c) = theta.sin_cos();
+        self.contact_offset_sc(idx, SinCos::of(theta))
+    }
+
+    /// [`Grasp::contact_offset`] from θ's sine and cosine.
+    #[inline]
+    pub fn contact_offset_sc(&self, idx: usize, theta: SinCos) -> Vector2<f64> {
+        let (s, c) = (theta.sin, theta.cos);
         let u = Vector2::new(c, s);
         let n = Vector2::new(-s, c);
         side_sign(idx) * self.half_width * u + self.offsets[idx] * n
@@ -40,20 +48,38 @@ impl Grasp {
 
     /// Tip pose `(x, y, φ)` of arm `idx` when the object is at `z = (x, y, θ)`.
     pub fn tip_pose(&self, idx: usize, z: &Vector3<f64>) -> Vector3<f64> {
-        let r = self.contact_offset(idx, z.z);
+        self.tip_pose_sc(idx, z, SinCos::of(z.z))
+    }
+
+    /// [`Grasp::tip_pose`] with θ's sine and cosine given.
+    #[inline]
+    pub fn tip_pose_sc(&self, idx: usize, z: &Vector3<f64>, theta: SinCos) -> Vector3<f64> {
+        let r = self.contact_offset_sc(idx, theta);
         Vector3::new(z.x + r.x, z.y + r.y, z.z + self.tip_angles[idx])
     }
 
     /// `G_i = [[1, 0, −r_iy], [0, 1, r_ix], [0, 0, 1]]`: the tip twist is `G_i ż`,
     /// and `G_iᵀ w_i` is contact i's wrench about the object's centre.
     pub fn contact_map(&self, idx: usize, theta: f64) -> Matrix3<f64> {
-        let r = self.contact_offset(idx, theta);
+        self.contact_map_sc(idx, SinCos::of(theta))
+    }
+
+    /// [`Grasp::contact_map`] from θ's sine and cosine.
+    #[inline]
+    pub fn contact_map_sc(&self, idx: usize, theta: SinCos) -> Matrix3<f64> {
+        let r = self.contact_offset_sc(idx, theta);
         Matrix3::new(1.0, 0.0, -r.y, 0.0, 1.0, r.x, 0.0, 0.0, 1.0)
     }
 
     /// `Ġ_i`: with `ṙ_i = θ̇ (−r_iy, r_ix)`, `Ġ_i = [[0, 0, −θ̇ r_ix], [0, 0, −θ̇ r_iy], [0, 0, 0]]`.
     pub fn contact_map_dot(&self, idx: usize, theta: f64, theta_dot: f64) -> Matrix3<f64> {
-        let r = self.contact_offset(idx, theta);
+        self.contact_map_dot_sc(idx, SinCos::of(theta), theta_dot)
+    }
+
+    /// [`Grasp::contact_map_dot`] from θ's sine and cosine.
+    #[inline]
+    pub fn contact_map_dot_sc(&self, idx: usize, theta: SinCos, theta_dot: f64) -> Matrix3<f64> {
+        let r = self.contact_offset_sc(idx, theta);
         Matrix3::new(0.0, 0.0, -theta_dot * r.x, 0.0, 0.0, -theta_dot * r.y, 0.0, 0.0, 0.0)
     }
 
@@ -61,7 +87,13 @@ impl Grasp {
     /// Columns f1: (cos θ, sin θ, −Y1); λ1: (sin θ, −cos θ, L/2);
     /// f2: (−cos θ, −sin θ, Y2); λ2: (sin θ, −cos θ, −L/2).
     pub fn grasp_matrix(&self, theta: f64) -> Matrix3x4<f64> {
-        let (s, c) = theta.sin_cos();
+        self.grasp_matrix_sc(SinCos::of(theta))
+    }
+
+    /// [`Grasp::grasp_matrix`] from θ's sine and cosine.
+    #[inline]
+    pub fn grasp_matrix_sc(&self, theta: SinCos) -> Matrix3x4<f64> {
+        let (s, c) = (theta.sin, theta.cos);
         let h = self.half_width;
         let [y1, y2] = self.offsets;
         Matrix3x4::new(c, s, -c, s, s, -c, -s, -c, -y1, h, y2, -h)
@@ -69,10 +101,15 @@ impl Grasp {
 
     /// Minimum-norm distribution `F = E⁺ F_z`, with `E⁺ = Eᵀ (E Eᵀ)⁻¹` (eq. 7).
     pub fn grasp_matrix_pinv(&self, theta: f64) -> Matrix4x3<f64> {
-        let e = self.grasp_matrix(theta);
+        self.grasp_matrix_pinv_sc(SinCos::of(theta))
+    }
+
+    /// [`Grasp::grasp_matrix_pinv`] from θ's sine and cosine.
+    pub fn grasp_matrix_pinv_sc(&self, theta: SinCos) -> Matrix4x3<f64> {
+        let e = self.grasp_matrix_sc(theta);
         let eet = e * e.transpose();
         // E Eᵀ is 3×3 SPD whenever the contacts are distinct; the inverse exists.
-        let inv = eet.try_inverse().unwrap_or_else(Matrix3::zeros);
+        let inv = crate::linalg::inverse3(&eet).unwrap_or_else(Matrix3::zeros);
         e.transpose() * inv
     }
 
@@ -92,7 +129,12 @@ impl Grasp {
     /// The paper's `J_Bᵀ` (6×4, eq. 5) from the tip Jacobians: column f1 =
     /// (J_01ᵀ u; 0), λ1 = (−J_01ᵀ n; 0), f2 = (0; −J_02ᵀ u), λ2 = (0; −J_02ᵀ n).
     pub fn force_jacobian_t(&self, theta: f64, j: &[Matrix3<f64>; 2]) -> SMatrix<f64, 6, 4> {
-        let (s, c) = theta.sin_cos();
+        self.force_jacobian_t_sc(SinCos::of(theta), j)
+    }
+
+    /// [`Grasp::force_jacobian_t`] from θ's sine and cosine.
+    pub fn force_jacobian_t_sc(&self, theta: SinCos, j: &[Matrix3<f64>; 2]) -> SMatrix<f64, 6, 4> {
+        let (s, c) = (theta.sin, theta.cos);
         let mut jb = SMatrix::<f64, 6, 4>::zeros();
         for k in 0..3 {
             let (j1x, j1y) = (j[0][(0, k)], j[0][(1, k)]);

@@ -4,9 +4,10 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::arm::Arm;
+use crate::arm::{Arm, LinkAngles};
 use crate::error::{ArmId, ParamError, PoseError};
 use crate::grasp::Grasp;
+use crate::linalg::SinCos;
 use crate::object::Object;
 
 /// Which of the two inverse-kinematics solutions an arm takes: the sign of its
@@ -72,6 +73,16 @@ impl DualArm {
     /// elbow branch. Closed form: the wrist `w = p − l_3 u(φ)` is reached by
     /// the first two links (law of cosines), then `q_3 = φ − q_1 − q_2`.
     pub fn inverse_kinematics(&self, idx: usize, tip: &Vector3<f64>) -> Result<Vector3<f64>, PoseError> {
+        Ok(self.inverse_kinematics_angles(idx, tip)?.q)
+    }
+
+    /// [`DualArm::inverse_kinematics`] with the link angles' cosines and sines,
+    /// found without further trigonometric calls: with `c_2 = cos q_2`,
+    /// `s_2 = ±√((1 − c_2)(1 + c_2))`, `k = (l_1 + l_2 c_2, l_2 s_2)` and
+    /// `q_1 = atan2(w) − atan2(k)`, where `|k|² = |w|²` (law of cosines),
+    /// `cos q_1 = (w_x k_x + w_y k_y) / |w|²`, `sin q_1 = (w_y k_x − w_x k_y) / |w|²`;
+    /// `φ_2 = q_1 + q_2` by the addition formulas; `φ_3 = φ` from the tip's own `sin_cos`.
+    pub fn inverse_kinematics_angles(&self, idx: usize, tip: &Vector3<f64>) -> Result<LinkAngles<3>, PoseError> {
         let arm = &self.arms[idx];
         let l = arm.links();
         let (l1, l2, l3) = (l[0].length, l[1].length, l[2].length);
@@ -86,14 +97,29 @@ impl DualArm {
         if cos_q2.abs() > 1.0 {
             return Err(PoseError::OutOfReach { arm: ArmId::from_index(idx), distance: d2.sqrt(), min: (l1 - l2).abs(), max: l1 + l2 });
         }
-        let q2 = self.elbows[idx].sign() * cos_q2.acos();
-        let q1 = wy.atan2(wx) - (l2 * q2.sin()).atan2(l1 + l2 * cos_q2);
-        Ok(Vector3::new(q1, q2, tip.z - q1 - q2))
+        let sign = self.elbows[idx].sign();
+        let q2 = sign * cos_q2.acos();
+        let sin_q2 = sign * ((1.0 - cos_q2) * (1.0 + cos_q2)).sqrt();
+        let (kx, ky) = (l1 + l2 * cos_q2, l2 * sin_q2);
+        let q1 = wy.atan2(wx) - ky.atan2(kx);
+        let q = Vector3::new(q1, q2, tip.z - q1 - q2);
+        let (cos_q1, sin_q1) = ((wx * kx + wy * ky) / d2, (wy * kx - wx * ky) / d2);
+        let cos = Vector3::new(cos_q1, cos_q1 * cos_q2 - sin_q1 * sin_q2, c);
+        let sin = Vector3::new(sin_q1, sin_q1 * cos_q2 + cos_q1 * sin_q2, s);
+        Ok(LinkAngles { q, phi: arm.absolute_angles(&q), cos, sin })
     }
 
     /// Joint angles of both arms for the object pose `z`, rigid grasp.
     pub fn joint_angles(&self, z: &Vector3<f64>) -> Result<[Vector3<f64>; 2], PoseError> {
-        Ok([self.inverse_kinematics(0, &self.grasp.tip_pose(0, z))?, self.inverse_kinematics(1, &self.grasp.tip_pose(1, z))?])
+        let [a, b] = self.link_angles(z, SinCos::of(z.z))?;
+        Ok([a.q, b.q])
+    }
+
+    /// [`DualArm::joint_angles`] with the link angles' cosines and sines, for
+    /// the object pose `z` whose θ has sine and cosine `theta`.
+    #[inline]
+    pub fn link_angles(&self, z: &Vector3<f64>, theta: SinCos) -> Result<[LinkAngles<3>; 2], PoseError> {
+        Ok([self.inverse_kinematics_angles(0, &self.grasp.tip_pose_sc(0, z, theta))?, self.inverse_kinematics_angles(1, &self.grasp.tip_pose_sc(1, z, theta))?])
     }
 }
 
@@ -102,7 +128,7 @@ impl DualArm {
 /// `Ȧ_i = J_i⁻¹ (Ġ_i − J̇_i A_i)`, so that `q̇_i = A_i ż` and
 /// `q̈_i = A_i z̈ + Ȧ_i ż`. Plain data, computed once per evaluation and shared
 /// by plant and controller (their kinematics are the same; only masses differ).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct GraspKinematics {
     /// Object pose z = (x, y, θ).
     pub z: Vector3<f64>,
@@ -122,6 +148,10 @@ pub struct GraspKinematics {
     pub a_dot: [Matrix3<f64>; 2],
     /// Smallest singular value of each J_i.
     pub sigma_min: [f64; 2],
+    /// sin θ and cos θ of the object angle, shared by the grasp maps.
+    pub theta: SinCos,
+    /// Each arm's q with its link angles' cosines and sines, shared by `H_i`, `C_i`, `G_i`.
+    pub angles: [LinkAngles<3>; 2],
 }
 
 impl GraspKinematics {
@@ -129,30 +159,46 @@ impl GraspKinematics {
     /// (from [`DualArm::joint_angles`], or measured). Fails when a J_i has
     /// `σ_min < sigma_threshold`.
     pub fn new(model: &DualArm, z: &Vector3<f64>, zd: &Vector3<f64>, q: [Vector3<f64>; 2], sigma_threshold: f64) -> Result<Self, PoseError> {
+        Self::from_angles(model, z, zd, q.map(|q| LinkAngles::new(&q)), SinCos::of(z.z), sigma_threshold)
+    }
+
+    /// [`GraspKinematics::new`] from the arms' link angles (with their cosines
+    /// and sines, e.g. from [`DualArm::link_angles`]) and θ's sine and cosine.
+    #[inline]
+    pub fn from_angles(
+        model: &DualArm,
+        z: &Vector3<f64>,
+        zd: &Vector3<f64>,
+        angles: [LinkAngles<3>; 2],
+        theta: SinCos,
+        sigma_threshold: f64,
+    ) -> Result<Self, PoseError> {
         let mut out = GraspKinematics {
             z: *z,
             zd: *zd,
-            q,
+            q: [angles[0].q, angles[1].q],
             qd: [Vector3::zeros(); 2],
             j: [Matrix3::zeros(); 2],
             j_inv: [Matrix3::zeros(); 2],
             a: [Matrix3::zeros(); 2],
             a_dot: [Matrix3::zeros(); 2],
             sigma_min: [0.0; 2],
+            theta,
+            angles,
         };
         for i in 0..2 {
             let arm = &model.arms[i];
-            let j = arm.jacobian(&q[i]);
+            let j = arm.jacobian_at(&angles[i]);
             let sigma = crate::linalg::smallest_singular_value(&j);
             if sigma.is_nan() || sigma < sigma_threshold {
                 return Err(PoseError::Singular { arm: ArmId::from_index(i), sigma_min: sigma, threshold: sigma_threshold });
             }
-            let j_inv = j.try_inverse().ok_or(PoseError::Singular { arm: ArmId::from_index(i), sigma_min: sigma, threshold: sigma_threshold })?;
-            let g = model.grasp.contact_map(i, z.z);
+            let j_inv = crate::linalg::inverse3(&j).ok_or(PoseError::Singular { arm: ArmId::from_index(i), sigma_min: sigma, threshold: sigma_threshold })?;
+            let g = model.grasp.contact_map_sc(i, theta);
             let a = j_inv * g;
             let qd = a * zd;
-            let jd = arm.jacobian_dot(&q[i], &qd);
-            let gd = model.grasp.contact_map_dot(i, z.z, zd.z);
+            let jd = arm.jacobian_dot_at(&angles[i], &qd);
+            let gd = model.grasp.contact_map_dot_sc(i, theta, zd.z);
             out.j[i] = j;
             out.j_inv[i] = j_inv;
             out.a[i] = a;

@@ -8,7 +8,7 @@ use nalgebra::Vector3;
 use crate::error::{finite, positive, ParamError};
 
 /// Desired pose, velocity and acceleration at one instant.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Reference {
     /// z_d = (x_d, y_d, θ_d).
     pub z: Vector3<f64>,

@@ -8,7 +8,7 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use super::Arm;
+use super::{Arm, LinkAngles};
 
 /// `Tᵀ X T` for T the lower-triangular matrix of ones: suffix sums over rows and columns.
 fn congruence_lower_ones<const N: usize>(x: &SMatrix<f64, N, N>) -> SMatrix<f64, N, N> {
@@ -38,12 +38,16 @@ fn transpose_lower_ones<const N: usize>(v: &SVector<f64, N>) -> SVector<f64, N> 
 impl<const N: usize> Arm<N> {
     /// Mass (inertia) matrix `H(q)` (N×N, symmetric positive definite), kg m².
     pub fn mass_matrix(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-        let phi = self.absolute_angles(q);
+        self.mass_matrix_at(&LinkAngles::new(q))
+    }
+
+    /// [`Arm::mass_matrix`] from precomputed angles.
+    pub fn mass_matrix_at(&self, ang: &LinkAngles<N>) -> SMatrix<f64, N, N> {
         let mut hphi = SMatrix::<f64, N, N>::zeros();
         for i in 0..N {
             hphi[(i, i)] = self.a[(i, i)];
             for j in 0..i {
-                let v = self.a[(i, j)] * (phi[i] - phi[j]).cos();
+                let v = self.a[(i, j)] * ang.cos_diff(i, j);
                 hphi[(i, j)] = v;
                 hphi[(j, i)] = v;
             }
@@ -54,13 +58,13 @@ impl<const N: usize> Arm<N> {
     /// Coriolis and centrifugal matrix `C(q, q̇)` (N×N) from the Christoffel
     /// symbols of H, so that `Ḣ − 2C` is skew-symmetric; N m s.
     pub fn coriolis_matrix(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-        let phi = self.absolute_angles(q);
+        let ang = LinkAngles::new(q);
         let phid = self.absolute_angles(qd);
         let mut cphi = SMatrix::<f64, N, N>::zeros();
         for i in 0..N {
             for j in 0..N {
                 if i != j {
-                    cphi[(i, j)] = self.a[(i, j)] * (phi[i] - phi[j]).sin() * phid[j];
+                    cphi[(i, j)] = self.a[(i, j)] * ang.sin_diff(i, j) * phid[j];
                 }
             }
         }
@@ -72,10 +76,19 @@ impl<const N: usize> Arm<N> {
         self.coriolis_apply(q, qd, qd)
     }
 
+    /// [`Arm::coriolis_torque`] from precomputed angles.
+    pub fn coriolis_torque_at(&self, ang: &LinkAngles<N>, qd: &SVector<f64, N>) -> SVector<f64, N> {
+        self.coriolis_apply_at(ang, qd, qd)
+    }
+
     /// `C(q, q̇) w` for any joint-rate vector `w`, without forming C:
     /// `Tᵀ (C_φ (T w))`, `(C_φ y)_i = Σ_j a_ij sin(φ_i − φ_j) φ̇_j y_j`.
     pub fn coriolis_apply(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>, w: &SVector<f64, N>) -> SVector<f64, N> {
-        let phi = self.absolute_angles(q);
+        self.coriolis_apply_at(&LinkAngles::new(q), qd, w)
+    }
+
+    /// [`Arm::coriolis_apply`] from precomputed angles.
+    pub fn coriolis_apply_at(&self, ang: &LinkAngles<N>, qd: &SVector<f64, N>, w: &SVector<f64, N>) -> SVector<f64, N> {
         let phid = self.absolute_angles(qd);
         let y = self.absolute_angles(w);
         let mut c = SVector::<f64, N>::zeros();
@@ -83,7 +96,7 @@ impl<const N: usize> Arm<N> {
             let mut s = 0.0;
             for j in 0..N {
                 if i != j {
-                    s += self.a[(i, j)] * (phi[i] - phi[j]).sin() * phid[j] * y[j];
+                    s += self.a[(i, j)] * ang.sin_diff(i, j) * phid[j] * y[j];
                 }
             }
             c[i] = s;
@@ -93,10 +106,14 @@ impl<const N: usize> Arm<N> {
 
     /// Gravity torques `G(q) = ∂V/∂q`, N m: `G_φ,j = g cos φ_j Σ_{k≥j} m_k d_kj`, `G = Tᵀ G_φ`.
     pub fn gravity_torque(&self, q: &SVector<f64, N>) -> SVector<f64, N> {
-        let phi = self.absolute_angles(q);
+        self.gravity_torque_at(&LinkAngles::new(q))
+    }
+
+    /// [`Arm::gravity_torque`] from precomputed angles.
+    pub fn gravity_torque_at(&self, ang: &LinkAngles<N>) -> SVector<f64, N> {
         let mut g = SVector::<f64, N>::zeros();
         for j in 0..N {
-            g[j] = self.gravity * phi[j].cos() * self.first_moment[j];
+            g[j] = self.gravity * ang.cos[j] * self.first_moment[j];
         }
         transpose_lower_ones(&g)
     }

@@ -5,6 +5,57 @@ use nalgebra::{SMatrix, SVector, Vector2, Vector3};
 
 use super::Arm;
 
+/// The joint angles `q` of one arm with the absolute link angles
+/// `φ_k = q_0 + … + q_k` and their cosines and sines: everything the
+/// kinematics and dynamics take from `q`, computed once per state (the hot
+/// path otherwise calls `sin`/`cos` of the same angles a dozen times).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinkAngles<const N: usize> {
+    /// Joint angles q, rad.
+    pub q: SVector<f64, N>,
+    /// Absolute link angles φ, rad.
+    pub phi: SVector<f64, N>,
+    /// cos φ_k.
+    pub cos: SVector<f64, N>,
+    /// sin φ_k.
+    pub sin: SVector<f64, N>,
+}
+
+impl<const N: usize> Default for LinkAngles<N> {
+    /// All angles zero.
+    fn default() -> Self {
+        Self::new(&SVector::zeros())
+    }
+}
+
+impl<const N: usize> LinkAngles<N> {
+    /// The angles of joint state `q`: φ by partial sums, then N `sin_cos` calls.
+    pub fn new(q: &SVector<f64, N>) -> Self {
+        let mut phi = *q;
+        for k in 1..N {
+            phi[k] += phi[k - 1];
+        }
+        let mut cos = SVector::<f64, N>::zeros();
+        let mut sin = SVector::<f64, N>::zeros();
+        for k in 0..N {
+            (sin[k], cos[k]) = phi[k].sin_cos();
+        }
+        Self { q: *q, phi, cos, sin }
+    }
+
+    /// `cos(φ_i − φ_j) = cos φ_i cos φ_j + sin φ_i sin φ_j`.
+    #[inline]
+    pub fn cos_diff(&self, i: usize, j: usize) -> f64 {
+        self.cos[i] * self.cos[j] + self.sin[i] * self.sin[j]
+    }
+
+    /// `sin(φ_i − φ_j) = sin φ_i cos φ_j − cos φ_i sin φ_j`.
+    #[inline]
+    pub fn sin_diff(&self, i: usize, j: usize) -> f64 {
+        self.sin[i] * self.cos[j] - self.cos[i] * self.sin[j]
+    }
+}
+
 impl<const N: usize> Arm<N> {
     /// Absolute link angles `phi_k = q_0 + ... + q_k`, rad.
     pub fn absolute_angles(&self, q: &SVector<f64, N>) -> SVector<f64, N> {
@@ -55,13 +106,17 @@ impl<const N: usize> Arm<N> {
     /// Tip Jacobian `J(q)` (3×N): `(ṗ_x, ṗ_y, φ̇) = J q̇`. Column m is
     /// `(−Σ_{j≥m} l_j sin φ_j, Σ_{j≥m} l_j cos φ_j, 1)`.
     pub fn jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, 3, N> {
-        let phi = self.absolute_angles(q);
+        self.jacobian_at(&LinkAngles::new(q))
+    }
+
+    /// [`Arm::jacobian`] from precomputed angles.
+    pub fn jacobian_at(&self, ang: &LinkAngles<N>) -> SMatrix<f64, 3, N> {
         let mut j = SMatrix::<f64, 3, N>::zeros();
         let (mut sx, mut sy) = (0.0, 0.0);
         for m in (0..N).rev() {
             let l = self.links[m].length;
-            sx -= l * phi[m].sin();
-            sy += l * phi[m].cos();
+            sx -= l * ang.sin[m];
+            sy += l * ang.cos[m];
             j[(0, m)] = sx;
             j[(1, m)] = sy;
             j[(2, m)] = 1.0;
@@ -72,14 +127,18 @@ impl<const N: usize> Arm<N> {
     /// Time derivative of the tip Jacobian, `J̇(q, q̇)` (3×N). Column m is
     /// `(−Σ_{j≥m} l_j cos φ_j φ̇_j, −Σ_{j≥m} l_j sin φ_j φ̇_j, 0)`.
     pub fn jacobian_dot(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> SMatrix<f64, 3, N> {
-        let phi = self.absolute_angles(q);
+        self.jacobian_dot_at(&LinkAngles::new(q), qd)
+    }
+
+    /// [`Arm::jacobian_dot`] from precomputed angles.
+    pub fn jacobian_dot_at(&self, ang: &LinkAngles<N>, qd: &SVector<f64, N>) -> SMatrix<f64, 3, N> {
         let phid = self.absolute_angles(qd);
         let mut jd = SMatrix::<f64, 3, N>::zeros();
         let (mut sx, mut sy) = (0.0, 0.0);
         for m in (0..N).rev() {
             let l = self.links[m].length;
-            sx -= l * phi[m].cos() * phid[m];
-            sy -= l * phi[m].sin() * phid[m];
+            sx -= l * ang.cos[m] * phid[m];
+            sy -= l * ang.sin[m] * phid[m];
             jd[(0, m)] = sx;
             jd[(1, m)] = sy;
         }

@@ -11,6 +11,8 @@
 pub mod dynamics;
 pub mod kinematics;
 
+pub use kinematics::LinkAngles;
+
 use nalgebra::{SMatrix, SVector, Vector2};
 use serde::{Deserialize, Serialize};
 

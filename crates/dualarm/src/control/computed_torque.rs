@@ -30,9 +30,9 @@ impl Controller for ComputedTorque {
     fn control(&mut self, _t: f64, kin: &GraspKinematics, r: &Reference, _state: &[f64], _dstate: &mut [f64]) -> ControlOutputs {
         let g = &self.gains;
         let err = TrackingError::new(kin, r, &g.lambda);
-        let theta = kin.z.z;
+        let theta = kin.theta;
         let grasp = &self.model.grasp;
-        let jbt_epinv = force_map(&grasp.force_jacobian_t(theta, &kin.j), &grasp.grasp_matrix_pinv(theta));
+        let jbt_epinv = force_map(&grasp.force_jacobian_t_sc(theta, &kin.j), &grasp.grasp_matrix_pinv_sc(theta));
         let a = r.zdd + g.lambda.component_mul(&err.ed);
         let tau = nominal_torque(&self.model, kin, &a, &kin.zd, Variant::Paper, &jbt_epinv) + g.ks.component_mul(&joint_error(kin, &err.s));
         ControlOutputs { tau, sigma0_hat: nalgebra::Vector2::new(self.model.object.mass(), self.model.object.inertia()), ..Default::default() }

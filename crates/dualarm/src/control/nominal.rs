@@ -35,10 +35,10 @@ pub fn nominal_torque(
     let mut f0 = Vector6::zeros();
     for i in 0..2 {
         let arm = &model.arms[i];
-        let q = &kin.q[i];
-        let h = arm.mass_matrix(q);
+        let ang = &kin.angles[i];
+        let h = arm.mass_matrix_at(ang);
         let av = kin.a[i] * v;
-        let t = h * (kin.a[i] * a + kin.a_dot[i] * v) + arm.coriolis_apply(q, &kin.qd[i], &av) + arm.gravity_torque(q);
+        let t = h * (kin.a[i] * a + kin.a_dot[i] * v) + arm.coriolis_apply_at(ang, &kin.qd[i], &av) + arm.gravity_torque_at(ang);
         f0.fixed_rows_mut::<3>(3 * i).copy_from(&t);
     }
     if variant == Variant::Paper {

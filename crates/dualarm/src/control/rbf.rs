@@ -76,6 +76,9 @@ impl RbfNetwork {
     }
 
     /// `h(x)` (eq. 20) into `h[..m]`, by the recurrence along the diagonal.
+    /// The recurrence runs in [`LANES`] interleaved chains (`h_{j+L} = h_j P_j`,
+    /// `P_j = ρ_j^L ρ_step^{L(L−1)/2}`, `P_{j+L} = P_j ρ_step^{L²}`), which keeps
+    /// the multiplications independent and the rounding chains short.
     pub fn activations(&self, x: &Vector6<f64>, h: &mut [f64]) {
         let inv = 1.0 / (2.0 * self.width * self.width);
         let n = INPUTS as f64;
@@ -90,42 +93,94 @@ impl RbfNetwork {
             self.activations_direct(x, h);
             return;
         }
+        let h = &mut h[..self.nodes];
+        // the first LANES activations and ratios by the scalar recurrence
         let mut hj = e0.exp();
         let mut ratio = d0.exp();
-        for slot in h.iter_mut().take(self.nodes) {
-            *slot = hj;
+        let mut lane_h = [0.0; LANES];
+        let mut lane_p = [1.0; LANES];
+        for l in 0..LANES {
+            lane_h[l] = hj;
+            for p in lane_p.iter_mut().take(l + 1) {
+                *p *= ratio;
+            }
             hj *= ratio;
             ratio *= self.rho_step;
         }
+        // so far lane_p[l] = ρ_l … ρ_{L−1}; P_l also needs ρ_L … ρ_{L+l−1}
+        for (l, p) in lane_p.iter_mut().enumerate().skip(1) {
+            let mut r = ratio;
+            for _ in 0..l {
+                *p *= r;
+                r *= self.rho_step;
+            }
+        }
+        let step = self.rho_step.powi((LANES * LANES) as i32);
+        let mut chunks = h.chunks_exact_mut(LANES);
+        for chunk in &mut chunks {
+            chunk.copy_from_slice(&lane_h);
+            for l in 0..LANES {
+                lane_h[l] *= lane_p[l];
+                lane_p[l] *= step;
+            }
+        }
+        let rest = chunks.into_remainder();
+        let k = rest.len();
+        rest.copy_from_slice(&lane_h[..k]);
     }
 
     /// `Ŵᵀ h` (eq. 22), a torque per joint.
     pub fn output(&self, w_hat: &[f64], h: &[f64]) -> Vector6<f64> {
-        let mut y = Vector6::zeros();
-        for (j, hj) in h.iter().enumerate().take(self.nodes) {
-            let row = &w_hat[j * OUTPUTS..(j + 1) * OUTPUTS];
+        let mut y = [0.0; OUTPUTS];
+        for (row, hj) in w_hat.chunks_exact(OUTPUTS).zip(&h[..self.nodes]) {
             for k in 0..OUTPUTS {
                 y[k] += row[k] * hj;
             }
         }
-        y
+        Vector6::from(y)
     }
 
     /// `dŴ/dt = Γ h ξᵀ` into `dw` (row-major like Ŵ).
     pub fn weight_rate(&self, h: &[f64], xi: &Vector6<f64>, dw: &mut [f64]) {
-        for (j, hj) in h.iter().enumerate().take(self.nodes) {
+        let xi: [f64; OUTPUTS] = (*xi).into();
+        for (row, hj) in dw.chunks_exact_mut(OUTPUTS).zip(&h[..self.nodes]) {
             let g = self.rate * hj;
-            let row = &mut dw[j * OUTPUTS..(j + 1) * OUTPUTS];
-            for k in 0..OUTPUTS {
-                row[k] = g * xi[k];
+            for (r, x) in row.iter_mut().zip(&xi) {
+                *r = g * x;
             }
         }
     }
+
+    /// The Frobenius norm ‖Ŵ‖, summed in [`OUTPUTS`] independent partial sums
+    /// (one per column of Ŵ) so the additions need not wait on each other.
+    pub fn weight_norm(w_hat: &[f64]) -> f64 {
+        let mut s = [0.0; OUTPUTS];
+        let mut rows = w_hat.chunks_exact(OUTPUTS);
+        for row in &mut rows {
+            for (s, w) in s.iter_mut().zip(row) {
+                *s += w * w;
+            }
+        }
+        let tail: f64 = rows.remainder().iter().map(|w| w * w).sum();
+        (s.iter().sum::<f64>() + tail).sqrt()
+    }
 }
+
+/// Number of interleaved chains of the activation recurrence.
+const LANES: usize = 4;
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn weight_norm_is_the_frobenius_norm() {
+        for n in [0, 1, 5, 6, 7, 300, 302] {
+            let w: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin() * 3.0).collect();
+            let want = w.iter().map(|v| v * v).sum::<f64>().sqrt();
+            assert!((RbfNetwork::weight_norm(&w) - want).abs() <= 1e-14 * want.max(1.0), "n={n}");
+        }
+    }
 
     #[test]
     fn recurrence_matches_direct_formula() {
@@ -137,6 +192,15 @@ mod tests {
             net.activations_direct(&x, &mut b);
             for j in 0..50 {
                 assert!((a[j] - b[j]).abs() <= 1e-13 * b[j].max(1e-300) + 1e-300, "j={j}: {} vs {}", a[j], b[j]);
+            }
+        }
+        for m in [1, 2, 3, 4, 5, 9] {
+            let net = RbfNetwork::new(m, -1.5, 2.5, 3.0, 1.0).unwrap();
+            let x = Vector6::new(0.1, -0.2, 0.3, 0.05, 0.0, -0.1);
+            net.activations(&x, &mut a[..m]);
+            net.activations_direct(&x, &mut b[..m]);
+            for j in 0..m {
+                assert!((a[j] - b[j]).abs() <= 1e-13 * b[j], "m={m} j={j}: {} vs {}", a[j], b[j]);
             }
         }
         let narrow = RbfNetwork::new(7, -1.0, 3.0, 0.4, 1.0).unwrap();

@@ -10,6 +10,7 @@ use nalgebra::{Matrix3, Vector2, Vector3, Vector6};
 use super::{ContactWrench, Plant, PlantOutputs};
 use crate::error::{PoseError, SimError};
 use crate::grasp::side_sign;
+use crate::linalg::SinCos;
 use crate::model::{DualArm, GraspKinematics};
 
 /// Default singularity threshold on σ_min(J_i), m (the Jacobian's position rows are in m).
@@ -25,7 +26,12 @@ pub struct RigidGrasp {
 /// Converts an arm's wrench on the object `w = (F_x, F_y, M_z)` to the paper's
 /// `(f_i, λ_i, μ_i)`: `f_i = −(−1)^i F·u`, `λ_i = −F·n`, `μ_i = M_z`.
 pub fn paper_wrench(idx: usize, theta: f64, w: &Vector3<f64>) -> ContactWrench {
-    let (s, c) = theta.sin_cos();
+    paper_wrench_sc(idx, SinCos::of(theta), w)
+}
+
+/// [`paper_wrench`] from θ's sine and cosine.
+pub fn paper_wrench_sc(idx: usize, theta: SinCos, w: &Vector3<f64>) -> ContactWrench {
+    let (s, c) = (theta.sin, theta.cos);
     let u = Vector2::new(c, s);
     let n = Vector2::new(-s, c);
     let f = Vector2::new(w.x, w.y);
@@ -48,12 +54,14 @@ impl RigidGrasp {
     }
 
     /// The grasp kinematics at `(z, ż)`.
+    #[inline]
     pub fn kinematics(&self, z: &Vector3<f64>, zd: &Vector3<f64>) -> Result<GraspKinematics, PoseError> {
         if !(z.iter().chain(zd.iter()).all(|v| v.is_finite())) {
             return Err(PoseError::NonFinite { what: "object state" });
         }
-        let q = self.model.joint_angles(z)?;
-        GraspKinematics::new(&self.model, z, zd, q, self.sigma_threshold)
+        let theta = SinCos::of(z.z);
+        let angles = self.model.link_angles(z, theta)?;
+        GraspKinematics::from_angles(&self.model, z, zd, angles, theta, self.sigma_threshold)
     }
 
     /// Forward dynamics at the kinematic state `kin` under `tau`: returns z̈ and
@@ -67,9 +75,10 @@ impl RigidGrasp {
         let mut bias = [Vector3::zeros(); 2];
         for i in 0..2 {
             let arm = &self.model.arms[i];
-            h[i] = arm.mass_matrix(&kin.q[i]);
+            let ang = &kin.angles[i];
+            h[i] = arm.mass_matrix_at(ang);
             // C_i q̇_i + G_i
-            bias[i] = arm.coriolis_torque(&kin.q[i], &kin.qd[i]) + arm.gravity_torque(&kin.q[i]);
+            bias[i] = arm.coriolis_torque_at(ang, &kin.qd[i]) + arm.gravity_torque_at(ang);
             let at = kin.a[i].transpose();
             m += at * h[i] * kin.a[i];
             rhs += at * (taus[i] - h[i] * (kin.a_dot[i] * kin.zd) - bias[i]);
@@ -109,12 +118,12 @@ impl Plant for RigidGrasp {
         }
         dxdt[..3].copy_from_slice(kin.zd.as_slice());
         dxdt[3..6].copy_from_slice(zdd.as_slice());
-        let theta = kin.z.z;
+        let theta = kin.theta;
         out.zdd = zdd;
         out.resultant = Vector3::zeros();
         for i in 0..2 {
-            out.wrench[i] = paper_wrench(i, theta, &w[i]);
-            out.resultant += self.model.grasp.contact_map(i, theta).transpose() * w[i];
+            out.wrench[i] = paper_wrench_sc(i, theta, &w[i]);
+            out.resultant += self.model.grasp.contact_map_sc(i, theta).transpose() * w[i];
         }
         Ok(())
     }

@@ -28,26 +28,25 @@ impl Rk4 {
     /// One step, handing `(t, x)` to `observer` right after the first stage
     /// (the system's outputs then describe the start of the step).
     pub fn step_observed<S: System, O: Observer<S>>(&mut self, system: &mut S, t: f64, x: &mut [f64], dt: f64, observer: &mut O) -> Result<(), SimError> {
-        let n = x.len();
-        debug_assert_eq!(n, self.k1.len());
+        debug_assert_eq!(x.len(), self.k1.len());
+        // each `axpy` is `out = x + h k`; zipped iterators let the loops vectorise
+        fn axpy(out: &mut [f64], x: &[f64], h: f64, k: &[f64]) {
+            for ((o, x), k) in out.iter_mut().zip(x).zip(k) {
+                *o = x + h * k;
+            }
+        }
         system.derivative(t, x, &mut self.k1)?;
         observer.observe(t, x, system);
         let h2 = 0.5 * dt;
-        for i in 0..n {
-            self.tmp[i] = x[i] + h2 * self.k1[i];
-        }
+        axpy(&mut self.tmp, x, h2, &self.k1);
         system.derivative(t + h2, &self.tmp, &mut self.k2)?;
-        for i in 0..n {
-            self.tmp[i] = x[i] + h2 * self.k2[i];
-        }
+        axpy(&mut self.tmp, x, h2, &self.k2);
         system.derivative(t + h2, &self.tmp, &mut self.k3)?;
-        for i in 0..n {
-            self.tmp[i] = x[i] + dt * self.k3[i];
-        }
+        axpy(&mut self.tmp, x, dt, &self.k3);
         system.derivative(t + dt, &self.tmp, &mut self.k4)?;
         let h6 = dt / 6.0;
-        for i in 0..n {
-            x[i] += h6 * (self.k1[i] + 2.0 * (self.k2[i] + self.k3[i]) + self.k4[i]);
+        for ((((x, k1), k2), k3), k4) in x.iter_mut().zip(&self.k1).zip(&self.k2).zip(&self.k3).zip(&self.k4) {
+            *x += h6 * (k1 + 2.0 * (k2 + k3) + k4);
         }
         Ok(())
     }
