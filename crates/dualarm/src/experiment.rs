@@ -11,6 +11,8 @@ use crate::control::{ControlOutputs, Controller, Gains, Passive};
 use crate::error::{finite, positive, ParamError, SimError};
 use crate::model::{DualArm, GraspKinematics};
 use crate::object::Object;
+use crate::control::squeeze::{Squeeze, SqueezeLaw};
+use crate::plant::friction::FrictionPlant;
 use crate::plant::rigid::RigidGrasp;
 use crate::plant::{Plant, PlantOutputs};
 use crate::scenario::{ArmSpec, ControllerKind, PlantKind, Scenario};
@@ -22,32 +24,39 @@ use crate::trajectory::{Quintic, Reference};
 pub enum AnyPlant {
     /// The rigid grasp.
     Rigid(RigidGrasp),
+    /// Finger pads with friction.
+    Friction(FrictionPlant),
 }
 
 impl Plant for AnyPlant {
     fn state_dim(&self) -> usize {
         match self {
             AnyPlant::Rigid(p) => p.state_dim(),
+            AnyPlant::Friction(p) => p.state_dim(),
         }
     }
     fn initial_state(&self, z0: &Vector3<f64>, x: &mut [f64]) -> Result<(), SimError> {
         match self {
             AnyPlant::Rigid(p) => p.initial_state(z0, x),
+            AnyPlant::Friction(p) => p.initial_state(z0, x),
         }
     }
     fn measure(&self, t: f64, x: &[f64]) -> Result<GraspKinematics, SimError> {
         match self {
             AnyPlant::Rigid(p) => p.measure(t, x),
+            AnyPlant::Friction(p) => p.measure(t, x),
         }
     }
     fn derivative(&self, t: f64, x: &[f64], kin: &GraspKinematics, tau: &Vector6<f64>, dxdt: &mut [f64], out: &mut PlantOutputs) -> Result<(), SimError> {
         match self {
             AnyPlant::Rigid(p) => p.derivative(t, x, kin, tau, dxdt, out),
+            AnyPlant::Friction(p) => p.derivative(t, x, kin, tau, dxdt, out),
         }
     }
     fn energy(&self, x: &[f64]) -> Result<f64, SimError> {
         match self {
             AnyPlant::Rigid(p) => p.energy(x),
+            AnyPlant::Friction(p) => p.energy(x),
         }
     }
 }
@@ -148,6 +157,36 @@ impl Scenario {
         Gains::new(Vector6::from(g.ks), Vector3::from(g.lambda), Vector3::from(g.gamma), Vector2::from(g.gamma0))
     }
 
+    /// The controller's squeeze (`controller.squeeze`, `controller.friction_margin`,
+    /// and the pads' μ `plant.friction.friction`), validated: only the controllers
+    /// with an object model have desired contact forces to squeeze.
+    pub fn squeeze_law(&self) -> Result<SqueezeLaw, ParamError> {
+        let c = &self.controller;
+        let margin = c.friction_margin;
+        if !(margin.is_finite() && (0.0..1.0).contains(&margin)) {
+            return Err(ParamError::new("controller.friction_margin", margin, "a number in [0, 1)"));
+        }
+        match c.squeeze {
+            Squeeze::Off => {}
+            Squeeze::Constant(f) if !(f.is_finite() && f >= 0.0) => {
+                return Err(ParamError::new("controller.squeeze", f, "\"off\", \"auto\" or a finite internal force >= 0 N"));
+            }
+            _ if !matches!(c.kind, ControllerKind::Paper | ControllerKind::PaperNoNn) => {
+                return Err(ParamError::new(
+                    "controller.squeeze",
+                    format!("{:?}", c.squeeze),
+                    format!("\"off\" for controller.kind = {:?}, which has no desired contact forces (paper and paper-no-nn do)", c.kind),
+                ));
+            }
+            Squeeze::Auto | Squeeze::AutoPad => {
+                crate::error::non_negative("plant.friction.friction", self.plant.friction.friction, "dimensionless")?;
+                positive("plant.friction.half_width", self.plant.friction.half_width, "m")?;
+            }
+            Squeeze::Constant(_) => {}
+        }
+        Ok(SqueezeLaw { mode: c.squeeze, friction: self.plant.friction.friction, margin, half_width: self.plant.friction.half_width })
+    }
+
     /// Validates everything and assembles the experiment. Fails with the first
     /// invalid field, or when the start pose cannot be grasped.
     pub fn build(&self) -> Result<Experiment, BuildError> {
@@ -165,7 +204,12 @@ impl Scenario {
         let gains = self.gains()?;
         let plant = match self.plant.kind {
             PlantKind::Rigid => AnyPlant::Rigid(RigidGrasp::new(model.clone(), self.plant.sigma_min)),
+            PlantKind::Friction => {
+                self.plant.friction.validate("plant.friction")?;
+                AnyPlant::Friction(FrictionPlant::new(model.clone(), self.plant.friction, self.plant.sigma_min))
+            }
         };
+        let squeeze = self.squeeze_law()?;
         let r = &self.controller.rbf;
         let network = || -> Result<NetworkPart, ParamError> {
             finite("controller.rbf.w0", r.w0, "")?;
@@ -173,8 +217,8 @@ impl Scenario {
         };
         let variant = self.controller.variant;
         let controller = match self.controller.kind {
-            ControllerKind::Paper => AnyController::Adaptive(AdaptiveController::new(nominal.clone(), gains, variant, Some(network()?), true)),
-            ControllerKind::PaperNoNn => AnyController::Adaptive(AdaptiveController::new(nominal.clone(), gains, variant, None, true)),
+            ControllerKind::Paper => AnyController::Adaptive(AdaptiveController::new(nominal.clone(), gains, variant, Some(network()?), true).with_squeeze(squeeze)),
+            ControllerKind::PaperNoNn => AnyController::Adaptive(AdaptiveController::new(nominal.clone(), gains, variant, None, true).with_squeeze(squeeze)),
             ControllerKind::Eq14 => AnyController::Adaptive(AdaptiveController::new(nominal.clone(), gains, variant, None, false)),
             ControllerKind::ComputedTorque => AnyController::ComputedTorque(ComputedTorque::new(model.clone(), gains)),
             ControllerKind::Passive => AnyController::Passive(Passive),
@@ -182,6 +226,17 @@ impl Scenario {
         let system = ClosedLoop::new(plant, controller, trajectory);
         let z0 = trajectory.start() + Vector3::from(sim.initial_offset);
         let x0 = system.initial_state(&z0).map_err(|e| BuildError::Start(e.cause))?;
+        if let AnyPlant::Friction(p) = &system.plant {
+            let bound = p.stable_step(&x0[..system.plant_dim()]);
+            if sim.dt > bound {
+                return Err(ParamError::new(
+                    "sim.dt",
+                    sim.dt,
+                    format!("a step <= {bound:.3e} s, the RK4 stability bound of the pad contact (plant.friction stiffness and damping); 1e-4 s or less is accurate for the default pads"),
+                )
+                .into());
+            }
+        }
         Ok(Experiment { scenario: self.clone(), model, nominal, system, x0, dt: sim.dt, steps: step_count(sim.duration, sim.dt) })
     }
 }

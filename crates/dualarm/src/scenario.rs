@@ -9,7 +9,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::arm::Link;
 use crate::control::nominal::Variant;
+use crate::control::squeeze::Squeeze;
 use crate::model::Elbow;
+use crate::plant::pad::PadLaw;
 
 /// One experiment, fully described.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -110,16 +112,23 @@ pub struct ModelSpec {
 pub enum PlantKind {
     /// Tips welded to the object (MODEL.md section 3).
     Rigid,
+    /// Arms and object as separate bodies held by two finger pads with
+    /// compliant contact and Coulomb friction (`plant.friction`; MODEL.md section 6).
+    Friction,
 }
 
 /// The plant.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PlantSpec {
-    /// "rigid".
+    /// "rigid" or "friction".
     pub kind: PlantKind,
     /// A pose where σ_min(J_i) falls below this ends the run, m (1e-3).
     pub sigma_min: f64,
+    /// The finger pads' contact law, used by `kind = "friction"` (per contact
+    /// point: two per pad). Defaults: a stiff rubber pad, see [`PadLaw`].
+    #[serde(default)]
+    pub friction: PadLaw,
 }
 
 /// Which controller.
@@ -155,6 +164,26 @@ pub struct ControllerSpec {
     pub gains: GainsSpec,
     /// The RBF network.
     pub rbf: RbfSpec,
+    /// Internal force added to the desired contact forces, `F^d = E⁺F_z^d + N f_int`:
+    /// "off" (the paper), a number (constant f_int, N, along the unit null-space
+    /// vector N of E), "auto" (the smallest f_int ≥ 0 that keeps both desired
+    /// forces inside their friction cones with `friction_margin`), or "auto-pad"
+    /// (the same for the contact wrenches the controller's own model predicts,
+    /// moments within the pads' capacity w f_i included). Only the
+    /// controllers with an object model (paper, paper-no-nn) have F^d. ("off")
+    #[serde(default)]
+    pub squeeze: Squeeze,
+    /// m in [0, 1): `squeeze = "auto"` keeps `|λ_i^d| ≤ (1 − m) μ f_i^d`, μ the pads'
+    /// `plant.friction.friction`; dimensionless (0.2).
+    #[serde(default = "default_friction_margin")]
+    pub friction_margin: f64,
+}
+
+/// The reference `controller.friction_margin`.
+pub const DEFAULT_FRICTION_MARGIN: f64 = 0.2;
+
+fn default_friction_margin() -> f64 {
+    DEFAULT_FRICTION_MARGIN
 }
 
 /// Diagonal gains.
@@ -215,12 +244,14 @@ impl Default for Scenario {
             grasp: GraspSpec { offsets: [0.0, 0.0], tip_angles: [0.0, std::f64::consts::PI] },
             trajectory: TrajectorySpec { start: [0.54, 1.4, 0.0], end: [1.2, 1.9, std::f64::consts::PI / 9.0], duration: 2.05902 },
             model: ModelSpec { deviation: 0.3 },
-            plant: PlantSpec { kind: PlantKind::Rigid, sigma_min: crate::plant::rigid::DEFAULT_SIGMA_THRESHOLD },
+            plant: PlantSpec { kind: PlantKind::Rigid, sigma_min: crate::plant::rigid::DEFAULT_SIGMA_THRESHOLD, friction: PadLaw::default() },
             controller: ControllerSpec {
                 kind: ControllerKind::Paper,
                 variant: Variant::Paper,
                 gains: GainsSpec { ks: [15.0; 6], lambda: [350.0; 3], gamma: [0.3, 5.0, 0.5], gamma0: [10.0, 10.0] },
                 rbf: RbfSpec { nodes: 50, centre_min: -2.0, centre_max: 2.0, width: 10.0, rate: 2.0, w0: 6.0 },
+                squeeze: Squeeze::Off,
+                friction_margin: DEFAULT_FRICTION_MARGIN,
             },
             sim: SimSpec { dt: 1e-3, duration: 3.0, initial_offset: [0.0; 3] },
         }

@@ -6,6 +6,9 @@
 //! Switching parts off gives the baselines: no network and no object model is
 //! eq. (14); no network alone is "eq. (19) without Ŵᵀh".
 //!
+//! With a squeeze ([`super::squeeze`]) the distribution becomes
+//! `F^d = E⁺ F_z^d + N f_int` (MODEL.md row 8).
+//!
 //! State layout: Ŵ (m×6, row-major) if the network is on, then σ̂₀ (2) if the
 //! object model is on.
 
@@ -14,8 +17,11 @@ use nalgebra::{Vector2, Vector4, Vector6};
 use super::nominal::{force_map, nominal_torque, Variant};
 use super::object_model::{desired_resultant, parameter_rate};
 use super::rbf::RbfNetwork;
+use super::squeeze::{Squeeze, SqueezeLaw};
 use super::{joint_error, ControlOutputs, Controller, Gains, TrackingError};
 use crate::model::{DualArm, GraspKinematics};
+use crate::plant::rigid::{paper_wrench, RigidGrasp};
+use crate::plant::ContactWrench;
 use crate::trajectory::Reference;
 
 /// The network part of eq. (19): its shape and the initial weight Ŵ(0).
@@ -35,6 +41,8 @@ pub struct AdaptiveController {
     variant: Variant,
     network: Option<NetworkPart>,
     object_model: bool,
+    /// The internal force added to F^d (off unless [`AdaptiveController::with_squeeze`]).
+    squeeze: SqueezeLaw,
     /// Workspace: the m activations h(x).
     h: Vec<f64>,
 }
@@ -44,7 +52,24 @@ impl AdaptiveController {
     /// `object_model` false drops `J_Bᵀ F^d` (eq. 14 when both are off).
     pub fn new(model: DualArm, gains: Gains, variant: Variant, network: Option<NetworkPart>, object_model: bool) -> Self {
         let m = network.as_ref().map_or(0, |n| n.net.nodes());
-        Self { model, gains, variant, network, object_model, h: vec![0.0; m] }
+        let squeeze = SqueezeLaw { mode: Squeeze::Off, friction: 1.0, margin: 0.0, half_width: 0.0 };
+        Self { model, gains, variant, network, object_model, squeeze, h: vec![0.0; m] }
+    }
+
+    /// The same controller with the squeeze `squeeze` added to its desired
+    /// contact forces (it acts only with the object model on, where F^d exists).
+    pub fn with_squeeze(mut self, squeeze: SqueezeLaw) -> Self {
+        self.squeeze = squeeze;
+        self
+    }
+
+    /// The contact wrenches `(f_i, λ_i, μ_i)` that the controller's own
+    /// rigid-grasp model (its nominal masses) predicts under the torque `tau`
+    /// at the measured state (MODEL.md section 3: `w_i = J_i⁻ᵀ (τ_i − H_i q̈_i − C_i q̇_i − G_i)`).
+    pub fn predicted_wrenches(&self, kin: &GraspKinematics, tau: &Vector6<f64>) -> [ContactWrench; 2] {
+        // a stack copy of the model (no heap), only in auto-pad mode
+        let (_, w) = RigidGrasp::new(self.model.clone(), 0.0).forward_dynamics(kin, tau);
+        [paper_wrench(0, kin.z.z, &w[0]), paper_wrench(1, kin.z.z, &w[1])]
     }
 
     fn weight_count(&self) -> usize {
@@ -104,8 +129,15 @@ impl Controller for AdaptiveController {
             let s0 = kin.zd - zd_r;
             let gravity = self.model.object.gravity();
             let fz_d = desired_resultant(&zdd_r, gravity, &sigma_hat);
-            let f_d: Vector4<f64> = e_pinv * fz_d;
-            tau += jbt * f_d;
+            let f_min: Vector4<f64> = e_pinv * fz_d;
+            let n = grasp.internal_force();
+            let base = tau + jbt * f_min;
+            let predicted = match self.squeeze.mode {
+                Squeeze::AutoPad => self.predicted_wrenches(kin, &base),
+                _ => [ContactWrench::default(); 2],
+            };
+            let f_d = f_min + n * self.squeeze.internal_force(&f_min, &n, &predicted);
+            tau = base + jbt * (f_d - f_min);
             let rate = parameter_rate(&zdd_r, gravity, &s0, &g.gamma0);
             dstate[nw] = rate.x;
             dstate[nw + 1] = rate.y;

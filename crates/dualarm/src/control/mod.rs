@@ -12,6 +12,7 @@ pub mod computed_torque;
 pub mod nominal;
 pub mod object_model;
 pub mod rbf;
+pub mod squeeze;
 
 use nalgebra::{Vector2, Vector3, Vector4, Vector6};
 

@@ -5,8 +5,13 @@
 //! * [`rigid::RigidGrasp`]: tips welded to the object, 3 DOF (MODEL.md section 3).
 //! * [`constrained`]: the same closed chain in 9 coordinates with 6 Lagrange
 //!   multipliers, an independent formulation used to check the first.
+//! * [`friction::FrictionPlant`]: arms and object as separate bodies held by
+//!   two compliant finger pads with Coulomb friction ([`pad`]): the grasp can
+//!   slip or drop the object (MODEL.md row 8, section 6).
 
 pub mod constrained;
+pub mod friction;
+pub mod pad;
 pub mod rigid;
 
 use nalgebra::{Vector3, Vector6};
