@@ -7,11 +7,11 @@ use crate::closed_loop::ClosedLoop;
 use crate::control::adaptive::{AdaptiveController, NetworkPart};
 use crate::control::computed_torque::ComputedTorque;
 use crate::control::rbf::RbfNetwork;
+use crate::control::squeeze::{Squeeze, SqueezeLaw};
 use crate::control::{ControlOutputs, Controller, Gains, Passive};
 use crate::error::{finite, positive, ParamError, SimError};
 use crate::model::{DualArm, GraspKinematics};
 use crate::object::Object;
-use crate::control::squeeze::{Squeeze, SqueezeLaw};
 use crate::plant::friction::FrictionPlant;
 use crate::plant::rigid::RigidGrasp;
 use crate::plant::{Plant, PlantOutputs};
@@ -217,7 +217,9 @@ impl Scenario {
         };
         let variant = self.controller.variant;
         let controller = match self.controller.kind {
-            ControllerKind::Paper => AnyController::Adaptive(AdaptiveController::new(nominal.clone(), gains, variant, Some(network()?), true).with_squeeze(squeeze)),
+            ControllerKind::Paper => {
+                AnyController::Adaptive(AdaptiveController::new(nominal.clone(), gains, variant, Some(network()?), true).with_squeeze(squeeze))
+            }
             ControllerKind::PaperNoNn => AnyController::Adaptive(AdaptiveController::new(nominal.clone(), gains, variant, None, true).with_squeeze(squeeze)),
             ControllerKind::Eq14 => AnyController::Adaptive(AdaptiveController::new(nominal.clone(), gains, variant, None, false)),
             ControllerKind::ComputedTorque => AnyController::ComputedTorque(ComputedTorque::new(model.clone(), gains)),
