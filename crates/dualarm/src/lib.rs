@@ -46,6 +46,7 @@ pub mod linalg;
 pub mod model;
 pub mod object;
 pub mod plant;
+pub mod reachability;
 pub mod record;
 pub mod scenario;
 pub mod sim;

@@ -1,0 +1,6 @@
+//! The subcommands: each module holds its options (clap) and its `execute`,
+//! which returns the process exit code or a [`crate::error::CliError`].
+
+pub mod check;
+pub mod compare;
+pub mod run;

@@ -1,0 +1,22 @@
+//! What ends a command early. Every variant is the user's to fix and exits
+//! with code 2; a run that fails numerically is not an error of the command
+//! (it writes its files and exits with code 1).
+
+use crate::output::OutputError;
+use crate::scenario_file::ConfigError;
+
+/// A configuration or output error.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    /// The scenario, a `--set` or a `--vary` is wrong.
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+    /// An output folder or file cannot be written.
+    #[error(transparent)]
+    Output(#[from] OutputError),
+}
+
+/// Exit code of a configuration or output error.
+pub const EXIT_CONFIG: u8 = 2;
+/// Exit code of a run that failed numerically.
+pub const EXIT_RUN_FAILED: u8 = 1;

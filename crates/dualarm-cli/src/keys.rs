@@ -1,0 +1,160 @@
+//! Every scenario key: its unit and a one-line meaning (`dualarm keys`). The
+//! default values are not copied here: they are read from the reference
+//! scenario itself, so they cannot go stale. A test checks that every key of
+//! the reference's serialisation has a row, and every row a key.
+
+use toml::Value;
+
+use crate::scenario_file::{reference_value, KeyPath, Segment};
+
+/// One row of the key table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Key {
+    /// Dotted path; `[k]` stands for any index of an array of tables.
+    pub path: &'static str,
+    /// SI unit ("" for a pure number, "-" for text).
+    pub unit: &'static str,
+    /// What it means, in one line.
+    pub meaning: &'static str,
+    /// True for a key the reference leaves out (it has a computed default).
+    pub optional: bool,
+}
+
+const fn key(path: &'static str, unit: &'static str, meaning: &'static str) -> Key {
+    Key { path, unit, meaning, optional: false }
+}
+
+/// The key table, in file order.
+pub const KEYS: &[Key] = &[
+    key("name", "-", "short name of the scenario, used for output folders"),
+    key("gravity", "m/s^2", "g, along -Y"),
+    key("arms.left.base", "m", "arm 1 (left face): position of joint 1"),
+    key("arms.left.elbow", "-", "arm 1 inverse-kinematics branch: sign of q_2, \"negative\" or \"positive\""),
+    key("arms.left.links[k].length", "m", "arm 1 link k: length l, joint to joint"),
+    key("arms.left.links[k].mass", "kg", "arm 1 link k: mass m"),
+    key("arms.left.links[k].com", "m", "arm 1 link k: centre of mass r from the proximal joint, in [0, l]"),
+    key("arms.left.links[k].inertia", "kg m^2", "arm 1 link k: moment of inertia I about its centre of mass"),
+    key("arms.right.base", "m", "arm 2 (right face): position of joint 1"),
+    key("arms.right.elbow", "-", "arm 2 inverse-kinematics branch: sign of q_2, \"negative\" or \"positive\""),
+    key("arms.right.links[k].length", "m", "arm 2 link k: length l, joint to joint"),
+    key("arms.right.links[k].mass", "kg", "arm 2 link k: mass m"),
+    key("arms.right.links[k].com", "m", "arm 2 link k: centre of mass r from the proximal joint, in [0, l]"),
+    key("arms.right.links[k].inertia", "kg m^2", "arm 2 link k: moment of inertia I about its centre of mass"),
+    key("object.mass", "kg", "M, the object's mass"),
+    key("object.width", "m", "L, face-to-face width between the contacts"),
+    key("object.height", "m", "h, the object's height"),
+    Key { path: "object.inertia", unit: "kg m^2", meaning: "J about the centre; omitted: the rectangle's M (L^2 + h^2) / 12", optional: true },
+    key("grasp.offsets", "m", "Y_1, Y_2: contact offsets along the object's n axis, |Y| <= h/2"),
+    key("grasp.tip_angles", "rad", "alpha_1, alpha_2: tip angle relative to the object"),
+    key("trajectory.start", "m, m, rad", "z0 = (x, y, theta), start of the rest-to-rest quintic"),
+    key("trajectory.end", "m, m, rad", "zf = (x, y, theta), end of the quintic, held after T"),
+    key("trajectory.duration", "s", "T, duration of the quintic"),
+    key("model.deviation", "", "controller's masses and inertias = plant's / (1 + deviation); > -1"),
+    key("plant.kind", "-", "\"rigid\" (tips welded to the object) or \"friction\" (finger pads, compliant contact, Coulomb friction)"),
+    key("plant.sigma_min", "m", "a pose with sigma_min(J_i) below this ends the run"),
+    key("plant.friction.stiffness", "N/m", "friction plant: k_n, normal stiffness of one pad contact point"),
+    key("plant.friction.damping", "N s/m", "friction plant: c_n, normal damping of one pad contact point"),
+    key("plant.friction.friction", "", "friction plant: mu, Coulomb friction coefficient (static = kinetic)"),
+    key("plant.friction.half_width", "m", "friction plant: half-width of a pad (its two contact points at +-w from the tip)"),
+    key("plant.friction.tangential_stiffness", "N/m", "friction plant: k_t, bristle stiffness of one contact point"),
+    key("plant.friction.tangential_damping", "N s/m", "friction plant: c_t, bristle damping of one contact point"),
+    key("plant.friction.preload", "N", "friction plant: normal force of each pad at t = 0"),
+    key("controller.kind", "-", "paper, paper-no-nn, eq14, computed-torque or passive"),
+    key("controller.variant", "-", "f0's model: \"paper\" (eq. 8 as printed) or \"split\" (arms only)"),
+    key("controller.gains.ks", "", "K_s, diagonal of the 6x6 joint-space gain"),
+    key("controller.gains.lambda", "1/s", "Lambda, diagonal of the 3x3 sliding-surface gain (s = e' + Lambda e)"),
+    key("controller.gains.gamma", "1/s", "gamma, diagonal of the 3x3 gain of the object-model residual"),
+    key("controller.gains.gamma0", "", "Gamma_0, diagonal of the 2x2 adaptation gain of (M^, J^), eq. 17"),
+    key("controller.rbf.nodes", "", "m, hidden nodes of the RBF network (eqs. 20-22)"),
+    key("controller.rbf.centre_min", "", "first centre c_j along the diagonal"),
+    key("controller.rbf.centre_max", "", "last centre c_j along the diagonal"),
+    key("controller.rbf.width", "", "b, the Gaussian width"),
+    key("controller.rbf.rate", "", "Gamma, the learning rate of dW^/dt = Gamma h xi^T"),
+    key("controller.rbf.w0", "", "every entry of W^(0)"),
+    key("controller.squeeze", "N", "internal force along E's null space: \"off\" (the paper), a constant f_int in N, \"auto\" or \"auto-pad\""),
+    key("controller.friction_margin", "", "m in [0, 1): squeeze = \"auto\" keeps |lambda_i^d| <= (1 - m) mu f_i^d"),
+    key("sim.dt", "s", "fixed RK4 step"),
+    key("sim.duration", "s", "simulated time"),
+    key("sim.initial_offset", "m, m, rad", "the plant starts at z_d(0) + this offset, at rest"),
+];
+
+/// True for a key (in `[k]` form) the reference may leave out.
+pub fn is_optional(pattern: &str) -> bool {
+    KEYS.iter().any(|k| k.optional && k.path == pattern)
+}
+
+/// Every leaf of a TOML document as `(pattern, value)`: arrays of tables are
+/// descended with `[k]`, so a per-link key appears once per link.
+pub fn leaves(doc: &Value) -> Vec<(String, Value)> {
+    fn go(v: &Value, path: &mut KeyPath, out: &mut Vec<(String, Value)>) {
+        match v {
+            Value::Table(t) => {
+                for (k, x) in t {
+                    path.0.push(Segment::Key(k.clone()));
+                    go(x, path, out);
+                    path.0.pop();
+                }
+            }
+            Value::Array(a) if !a.is_empty() && a.iter().all(Value::is_table) => {
+                for (i, x) in a.iter().enumerate() {
+                    path.0.push(Segment::Index(i));
+                    go(x, path, out);
+                    path.0.pop();
+                }
+            }
+            _ => out.push((path.pattern(), v.clone())),
+        }
+    }
+    let mut out = Vec::new();
+    go(doc, &mut KeyPath::default(), &mut out);
+    out
+}
+
+/// The reference value of a key: one value, or one per link as a list.
+pub fn default_of(key: &Key, leaves: &[(String, Value)]) -> String {
+    let values: Vec<String> = leaves.iter().filter(|(p, _)| p == key.path).map(|(_, v)| v.to_string()).collect();
+    match values.len() {
+        0 if key.optional => "(computed)".into(),
+        0 => "?".into(),
+        1 => values[0].clone(),
+        _ => format!("{} (per link)", values.join(" / ")),
+    }
+}
+
+/// Prints the table: key, default, unit, meaning.
+pub fn print_keys() {
+    let reference = leaves(&reference_value());
+    let rows: Vec<[String; 4]> = KEYS.iter().map(|k| [k.path.to_string(), default_of(k, &reference), k.unit.to_string(), k.meaning.to_string()]).collect();
+    let w0 = rows.iter().map(|r| r[0].len()).max().unwrap_or(0);
+    let w1 = rows.iter().map(|r| r[1].chars().count()).max().unwrap_or(0).min(40);
+    let w2 = rows.iter().map(|r| r[2].len()).max().unwrap_or(0);
+    println!("{:w0$}  {:w1$}  {:w2$}  meaning", "key", "default", "unit");
+    for r in rows {
+        println!("{:w0$}  {:w1$}  {:w2$}  {}", r[0], r[1], r[2], r[3]);
+    }
+    println!("\nSet any key with --set KEY=VALUE (a TOML literal), or in a scenario file; [k] is a link index 0, 1, 2.");
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_key_of_the_reference_has_a_row_and_every_row_a_key() {
+        let reference = leaves(&reference_value());
+        let missing: Vec<&String> = reference.iter().map(|(p, _)| p).filter(|p| !KEYS.iter().any(|k| k.path == p.as_str())).collect();
+        assert!(
+            missing.is_empty(),
+            "keys of Scenario::default() without a row in keys::KEYS (add one, from the doc comment in crates/dualarm/src/scenario.rs): {missing:?}"
+        );
+        let stale: Vec<&str> = KEYS.iter().filter(|k| !k.optional && !reference.iter().any(|(p, _)| p == k.path)).map(|k| k.path).collect();
+        assert!(stale.is_empty(), "rows of keys::KEYS that the reference scenario does not have: {stale:?}");
+    }
+
+    #[test]
+    fn paths_are_unique() {
+        for (i, a) in KEYS.iter().enumerate() {
+            assert!(KEYS[i + 1..].iter().all(|b| b.path != a.path), "duplicate row {}", a.path);
+        }
+    }
+}

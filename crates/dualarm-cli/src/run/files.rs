@@ -1,0 +1,147 @@
+//! The files of a run folder: `timeseries.csv` (header
+//! [`dualarm::record::COLUMNS`], values in Rust's shortest round-trip `{}`
+//! form, so the same scenario gives the same bytes), `summary.json` and the
+//! resolved `scenario.toml`.
+
+use std::path::Path;
+
+use dualarm::record::{Sample, COLUMNS};
+use dualarm::Scenario;
+use serde::Serialize;
+
+use super::RunOutcome;
+use crate::output::{write_atomic, OutputError};
+
+/// The paper's maximum tracking errors under the 30 % deviation (Figures 4–6): x m, y m, θ rad.
+pub const PAPER_MAX_ABS_ERROR: [f64; 3] = [5e-3, 6e-4, 0.015];
+
+/// Writes `scenario.toml`, the fully resolved scenario.
+pub fn write_scenario(dir: &Path, scenario: &Scenario) -> Result<(), OutputError> {
+    let text = crate::scenario_file::to_toml(scenario);
+    write_atomic(dir, "scenario.toml", |w| w.write_all(text.as_bytes())).map(drop)
+}
+
+/// Writes `timeseries.csv`: the header, then one row per sample.
+pub fn write_timeseries(dir: &Path, samples: &[Sample]) -> Result<(), OutputError> {
+    write_atomic(dir, "timeseries.csv", |w| {
+        writeln!(w, "{}", COLUMNS.join(","))?;
+        for s in samples {
+            for (i, v) in s.0.iter().enumerate() {
+                if i > 0 {
+                    w.write_all(b",")?;
+                }
+                write!(w, "{v}")?;
+            }
+            w.write_all(b"\n")?;
+        }
+        Ok(())
+    })
+    .map(drop)
+}
+
+/// A finite number, or `None` (JSON `null`) for NaN and ±∞.
+fn fin(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}
+
+#[derive(Serialize)]
+struct Xyt {
+    x: Option<f64>,
+    y: Option<f64>,
+    theta: Option<f64>,
+}
+
+impl Xyt {
+    fn of(v: [f64; 3]) -> Self {
+        Self { x: fin(v[0]), y: fin(v[1]), theta: fin(v[2]) }
+    }
+}
+
+#[derive(Serialize)]
+struct Pair {
+    #[serde(rename = "1")]
+    one: Option<f64>,
+    #[serde(rename = "2")]
+    two: Option<f64>,
+}
+
+impl Pair {
+    fn of(v: [f64; 2]) -> Self {
+        Self { one: fin(v[0]), two: fin(v[1]) }
+    }
+}
+
+#[derive(Serialize)]
+struct Forces {
+    f1: Option<f64>,
+    f2: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct Controller {
+    kind: serde_json::Value,
+    variant: serde_json::Value,
+}
+
+#[derive(Serialize)]
+struct Paper {
+    max_abs_error: Xyt,
+    source: &'static str,
+}
+
+/// The layout of `summary.json`.
+#[derive(Serialize)]
+struct SummaryJson {
+    status: &'static str,
+    error: Option<String>,
+    failed_at: Option<f64>,
+    scenario: String,
+    controller: Controller,
+    plant: serde_json::Value,
+    steps: usize,
+    planned_steps: usize,
+    dt: f64,
+    wall_time_s: f64,
+    max_abs_error: Xyt,
+    final_abs_error: Xyt,
+    min_normal_force: Forces,
+    max_abs_torque: Option<f64>,
+    max_friction_ratio: Pair,
+    max_slip: Pair,
+    max_gap: Pair,
+    dropped_at: Option<f64>,
+    paper: Paper,
+}
+
+/// Writes `summary.json`.
+pub fn write_summary(dir: &Path, scenario: &Scenario, o: &RunOutcome) -> Result<(), OutputError> {
+    let s = &o.summary;
+    let doc = SummaryJson {
+        status: if o.error.is_none() { "ok" } else { "failed" },
+        error: o.error.as_ref().map(|e| e.to_string()),
+        failed_at: o.error.as_ref().map(|e| e.t),
+        scenario: scenario.name.clone(),
+        controller: Controller { kind: name(&scenario.controller.kind), variant: name(&scenario.controller.variant) },
+        plant: name(&scenario.plant.kind),
+        steps: s.steps,
+        planned_steps: o.planned_steps,
+        dt: scenario.sim.dt,
+        wall_time_s: o.wall_time_s,
+        max_abs_error: Xyt::of(s.max_abs_error),
+        final_abs_error: Xyt::of(s.final_abs_error),
+        min_normal_force: Forces { f1: fin(s.min_normal_force[0]), f2: fin(s.min_normal_force[1]) },
+        max_abs_torque: fin(s.max_abs_torque),
+        max_friction_ratio: Pair::of(s.max_friction_ratio),
+        max_slip: Pair::of(s.max_slip),
+        max_gap: Pair::of(s.max_gap),
+        dropped_at: s.dropped_at.and_then(fin),
+        paper: Paper { max_abs_error: Xyt::of(PAPER_MAX_ABS_ERROR), source: "the paper's Figures 4-6 (30% model deviation)" },
+    };
+    let text = serde_json::to_string_pretty(&doc).expect("the summary serialises to JSON");
+    write_atomic(dir, "summary.json", |w| writeln!(w, "{text}")).map(drop)
+}
+
+/// A scenario enum as written in a scenario file ("paper", "rigid").
+fn name<T: Serialize>(v: &T) -> serde_json::Value {
+    serde_json::to_value(v).unwrap_or(serde_json::Value::Null)
+}

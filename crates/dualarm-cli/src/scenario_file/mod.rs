@@ -1,0 +1,207 @@
+//! Scenario files: a TOML table laid over the reference scenario, then the
+//! `--set KEY=VALUE` overrides, then deserialised into a [`Scenario`].
+//!
+//! A file may be partial: whatever it leaves out takes the reference value
+//! (`Scenario::default()`, MODEL.md section 5). Every key the user writes is
+//! checked against the reference's structure first, so an unknown key is
+//! reported with its full dotted path and the nearest known key; a wrong type
+//! is reported with the key and serde's expectation. Range checks are the
+//! library's (`Scenario::build`).
+
+mod merge;
+mod path;
+mod unknown;
+
+use std::path::Path;
+
+use dualarm::Scenario;
+use toml::Value;
+
+pub use merge::merge;
+pub use path::{KeyPath, Segment};
+
+/// The reference scenario as shipped, embedded in the binary.
+pub const PAPER_TOML: &str = include_str!("../../../../scenarios/paper.toml");
+
+/// Why a scenario could not be read.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ConfigError {
+    /// The file could not be read.
+    #[error("cannot read scenario file {path}: {message}")]
+    Read {
+        /// The file.
+        path: String,
+        /// The operating system's reason.
+        message: String,
+    },
+    /// The file is not valid TOML.
+    #[error("{origin}:{line}:{column}: malformed TOML: {message}")]
+    Parse {
+        /// The file.
+        origin: String,
+        /// 1-based line of the error.
+        line: usize,
+        /// 1-based column of the error.
+        column: usize,
+        /// What the parser expected.
+        message: String,
+    },
+    /// A key that no scenario has.
+    #[error("{origin}: unknown key `{key}`{hint}")]
+    UnknownKey {
+        /// The file or `--set`.
+        origin: String,
+        /// Full dotted path.
+        key: String,
+        /// ", did you mean `...`?" or the known keys at that level.
+        hint: String,
+    },
+    /// A `--set` argument that is not `KEY=VALUE` with a well-formed key.
+    #[error("--set {arg}: {message}")]
+    BadSet {
+        /// The argument as given.
+        arg: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A value of the wrong type (or an unknown name for an enumerated key).
+    #[error("{origin}: `{key}` = {value}: {message}")]
+    Type {
+        /// The file or `--set`.
+        origin: String,
+        /// Full dotted path.
+        key: String,
+        /// The value given, as TOML.
+        value: String,
+        /// What was expected.
+        message: String,
+    },
+    /// The scenario reads but is not valid (a range check, an unreachable pose).
+    #[error("invalid scenario: {0}")]
+    Invalid(String),
+}
+
+/// The reference scenario as a TOML value (the structure every key is checked against).
+pub fn reference_value() -> Value {
+    Value::try_from(Scenario::default()).expect("the reference scenario serialises to TOML")
+}
+
+/// The fully resolved scenario as TOML text (what `scenario.toml` holds).
+pub fn to_toml(scenario: &Scenario) -> String {
+    toml::to_string(scenario).expect("a scenario serialises to TOML")
+}
+
+/// Reads the scenario file at `path` (the embedded reference when `None`),
+/// lays it over the reference, applies each `--set KEY=VALUE` in order and
+/// deserialises the result. A file that does not set `name` is named after
+/// its file stem.
+pub fn load(path: Option<&Path>, sets: &[String]) -> Result<Scenario, ConfigError> {
+    match path {
+        None => resolve(PAPER_TOML, "built-in scenarios/paper.toml", None, sets),
+        Some(p) => {
+            let text = std::fs::read_to_string(p).map_err(|e| ConfigError::Read { path: p.display().to_string(), message: e.to_string() })?;
+            let stem = p.file_stem().map(|s| s.to_string_lossy().into_owned());
+            resolve(&text, &p.display().to_string(), stem.as_deref(), sets)
+        }
+    }
+}
+
+/// [`load`] on text already in memory; `origin` names it in messages,
+/// `default_name` is used when the text sets no `name`.
+pub fn resolve(text: &str, origin: &str, default_name: Option<&str>, sets: &[String]) -> Result<Scenario, ConfigError> {
+    let mut user: toml::Table = text.parse().map_err(|e: toml::de::Error| parse_error(text, origin, &e))?;
+    if let Some(name) = default_name {
+        user.entry("name").or_insert_with(|| Value::String(name.to_string()));
+    }
+    let reference = reference_value();
+    let user = Value::Table(user);
+    unknown::check(&user, &reference, "", origin)?;
+    let mut merged = reference.clone();
+    merge(&mut merged, user);
+    let mut scenario = deserialize(&merged, &reference, origin)?;
+    for set in sets {
+        apply_set(&mut merged, &reference, set)?;
+        scenario = deserialize(&merged, &reference, &format!("--set {set}"))?;
+    }
+    Ok(scenario)
+}
+
+/// Applies one `KEY=VALUE` to the merged document `doc`. KEY is a dotted path
+/// (`controller.rbf.w0`, `arms.left.links[1].mass`); VALUE is a TOML literal
+/// (`3`, `1e-4`, `[0.01, 0, 0]`, `"x"`, `{ dt = 1e-4 }`), or, when it is not
+/// one, a string (`eq14`).
+pub fn apply_set(doc: &mut Value, reference: &Value, set: &str) -> Result<(), ConfigError> {
+    let bad = |message: String| ConfigError::BadSet { arg: set.to_string(), message };
+    let (key, raw) = set.split_once('=').ok_or_else(|| bad("expected KEY=VALUE, for example sim.dt=1e-4".into()))?;
+    let path = KeyPath::parse(key.trim()).map_err(bad)?;
+    let value = parse_literal(raw.trim());
+    unknown::check_path(&path, reference, "--set")?;
+    if let Value::Table(_) = value {
+        // a table value: its keys are checked like a file's, relative to the path
+        if let Some(r) = path.lookup(reference) {
+            unknown::check(&value, r, &path.to_string(), "--set")?;
+        }
+    }
+    let slot = path.slot(doc).map_err(bad)?;
+    match slot {
+        Some(target) => merge(target, value),
+        None => path.insert(doc, value).map_err(bad)?,
+    }
+    Ok(())
+}
+
+/// Checks that `key` (a dotted path) names a scenario key; `origin` names the argument in the message.
+pub fn check_key(key: &str, origin: &str) -> Result<(), ConfigError> {
+    let path = KeyPath::parse(key).map_err(|message| ConfigError::BadSet { arg: origin.to_string(), message })?;
+    unknown::check_path(&path, &reference_value(), origin)
+}
+
+/// A `--set` value: a TOML literal when it is one, else the text as a string.
+pub fn parse_literal(raw: &str) -> Value {
+    match format!("v = {raw}").parse::<toml::Table>() {
+        Ok(mut t) if t.len() == 1 => t.remove("v").unwrap_or_else(|| Value::String(raw.to_string())),
+        _ => Value::String(raw.to_string()),
+    }
+}
+
+fn parse_error(text: &str, origin: &str, e: &toml::de::Error) -> ConfigError {
+    let start = e.span().map(|s| s.start).unwrap_or(0).min(text.len());
+    let before = &text[..start];
+    let line = before.matches('\n').count() + 1;
+    let column = before.rsplit('\n').next().map(|l| l.chars().count()).unwrap_or(0) + 1;
+    ConfigError::Parse { origin: origin.to_string(), line, column, message: e.message().trim().to_string() }
+}
+
+/// Deserialises the merged document; on failure finds the key whose value
+/// is at fault by trying each changed leaf alone on the reference.
+fn deserialize(merged: &Value, reference: &Value, origin: &str) -> Result<Scenario, ConfigError> {
+    let whole = merged.clone().try_into::<Scenario>();
+    let err = match whole {
+        Ok(s) => return Ok(s),
+        Err(e) => e,
+    };
+    let mut leaves = Vec::new();
+    merge::changed_leaves(merged, reference, &mut KeyPath::default(), &mut leaves);
+    for (path, value) in leaves {
+        let mut trial = reference.clone();
+        if path.insert(&mut trial, value.clone()).is_err() {
+            continue;
+        }
+        if let Err(e) = trial.try_into::<Scenario>() {
+            return Err(type_error(origin, &path, &value, e.message()));
+        }
+    }
+    Err(ConfigError::Invalid(err.message().trim().to_string()))
+}
+
+fn type_error(origin: &str, path: &KeyPath, value: &Value, message: &str) -> ConfigError {
+    let key = path.to_string();
+    let mut message = message.trim().to_string();
+    if key == "controller.kind" {
+        message = format!("unknown controller kind; expected one of: {}", dualarm::scenario::ControllerKind::ALL.join(", "));
+    }
+    ConfigError::Type { origin: origin.to_string(), key, value: value.to_string(), message }
+}
+
+#[cfg(test)]
+mod tests;

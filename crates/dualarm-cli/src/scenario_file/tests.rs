@@ -1,0 +1,76 @@
+use super::*;
+
+fn sets(s: &[&str]) -> Vec<String> {
+    s.iter().map(|x| x.to_string()).collect()
+}
+
+#[test]
+fn shipped_paper_toml_is_the_reference_scenario_with_every_key() {
+    // strict: the file alone, without the merge over the reference
+    let strict: Scenario = toml::from_str(PAPER_TOML).expect("scenarios/paper.toml must hold every key of Scenario (add the new ones, with comments)");
+    assert_eq!(strict, Scenario::default(), "scenarios/paper.toml must equal Scenario::default()");
+    let shipped: Vec<String> = crate::keys::leaves(&Value::Table(PAPER_TOML.parse().unwrap())).into_iter().map(|(p, _)| p).collect();
+    let reference: Vec<String> = crate::keys::leaves(&reference_value()).into_iter().map(|(p, _)| p).collect();
+    let missing: Vec<&String> = reference.iter().filter(|p| !shipped.contains(p)).collect();
+    assert!(missing.is_empty(), "keys of Scenario::default() that scenarios/paper.toml leaves out: {missing:?}");
+    assert_eq!(load(None, &[]).unwrap(), Scenario::default());
+}
+
+#[test]
+fn resolved_scenario_round_trips_through_its_toml() {
+    let s = resolve("", "t", None, &sets(&["sim.initial_offset=[0.01,0,0]", "controller.kind=eq14", "object.inertia=0.05"])).unwrap();
+    assert_eq!(s.sim.initial_offset, [0.01, 0.0, 0.0]);
+    assert_eq!(s.object.inertia, Some(0.05));
+    let again = resolve(&to_toml(&s), "t", None, &[]).unwrap();
+    assert_eq!(again, s);
+}
+
+#[test]
+fn partial_files_and_sets_reach_nested_and_indexed_keys() {
+    let text = "[sim]\nduration = 1\n[[arms.left.links]]\n[[arms.left.links]]\nmass = 2.5\n[[arms.left.links]]\n";
+    let s = resolve(text, "t", Some("mine"), &sets(&["arms.right.links[2].length=0.65", "controller.rbf.nodes=10"])).unwrap();
+    assert_eq!(s.name, "mine");
+    assert_eq!(s.sim.duration, 1.0);
+    assert_eq!(s.arms.left.links[1].mass, 2.5);
+    assert_eq!(s.arms.left.links[0], Scenario::default().arms.left.links[0]);
+    assert_eq!(s.arms.right.links[2].length, 0.65);
+    assert_eq!(s.controller.rbf.nodes, 10);
+}
+
+#[test]
+fn set_values_are_toml_literals_or_strings() {
+    assert_eq!(parse_literal("3"), Value::Integer(3));
+    assert_eq!(parse_literal("1e-4"), Value::Float(1e-4));
+    assert_eq!(parse_literal("eq14"), Value::String("eq14".into()));
+    assert_eq!(parse_literal("\"x y\""), Value::String("x y".into()));
+    assert!(parse_literal("[0.01,0,0]").is_array());
+}
+
+#[test]
+fn unknown_keys_name_the_path_and_the_nearest_key() {
+    let e = resolve("[controller.rbf]\nwo = 3\n", "f.toml", None, &[]).unwrap_err().to_string();
+    assert!(e.contains("controller.rbf.wo") && e.contains("controller.rbf.w0"), "{e}");
+    let e = resolve("dt = 1e-3\n", "f.toml", None, &[]).unwrap_err().to_string();
+    assert!(e.contains("`dt`") && e.contains("sim.dt"), "{e}");
+    let e = resolve("[[arms.left.links]]\nmas = 1\n", "f.toml", None, &[]).unwrap_err().to_string();
+    assert!(e.contains("arms.left.links[0].mas") && e.contains("arms.left.links[0].mass"), "{e}");
+    let e = resolve("", "f.toml", None, &sets(&["sim.dtt=1"])).unwrap_err().to_string();
+    assert!(e.contains("sim.dtt") && e.contains("sim.dt"), "{e}");
+}
+
+#[test]
+fn wrong_types_name_the_key_and_the_origin() {
+    let e = resolve("[sim]\ndt = \"fast\"\n", "f.toml", None, &[]).unwrap_err().to_string();
+    assert!(e.starts_with("f.toml") && e.contains("sim.dt"), "{e}");
+    let e = resolve("", "f.toml", None, &sets(&["controller.kind=eq15"])).unwrap_err().to_string();
+    assert!(e.contains("--set controller.kind=eq15") && e.contains("computed-torque"), "{e}");
+}
+
+#[test]
+fn malformed_toml_gives_line_and_column() {
+    let e = resolve("name = \"x\"\n[sim]\ndt = = 3\n", "f.toml", None, &[]).unwrap_err();
+    match e {
+        ConfigError::Parse { line, column, .. } => assert_eq!((line, column), (3, 6)),
+        other => panic!("expected a parse error, got {other}"),
+    }
+}
