@@ -14,6 +14,9 @@ pub enum CliError {
     /// An output folder or file cannot be written.
     #[error(transparent)]
     Output(#[from] OutputError),
+    /// Figures or report.html cannot be made from a folder.
+    #[error(transparent)]
+    Report(#[from] crate::report::ReportError),
 }
 
 /// Exit code of a configuration or output error.

@@ -7,6 +7,7 @@ mod commands;
 mod error;
 mod keys;
 mod output;
+mod report;
 mod run;
 mod scenario_file;
 
@@ -33,6 +34,8 @@ enum Command {
     Check(commands::check::CheckArgs),
     /// List every scenario key with its default value, unit and meaning.
     Keys,
+    /// Rebuild the figures and report.html of a run folder or a compare folder.
+    Report(report::command::ReportArgs),
 }
 
 fn main() -> ExitCode {
@@ -45,6 +48,7 @@ fn main() -> ExitCode {
             keys::print_keys();
             Ok(0)
         }
+        Command::Report(a) => report::command::execute(a).map_err(error::CliError::from),
     };
     match result {
         Ok(code) => ExitCode::from(code),

@@ -31,6 +31,10 @@ pub struct CompareArgs {
     /// runs/compare-<scenario name>-<UTC yyyymmdd-hhmmss>.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+
+    /// Skip the figures (PNG and SVG) and report.html (`dualarm report DIR` makes them later).
+    #[arg(long)]
+    pub no_plots: bool,
 }
 
 /// One varied key and its values, as written.
@@ -135,6 +139,10 @@ pub fn execute(args: &CompareArgs) -> Result<u8, CliError> {
     write_comparison(&dir, &varies, &rows)?;
     print!("{}", render(&varies, &rows));
     println!("wrote {}", dir.join("comparison.csv").display());
+    if !args.no_plots {
+        let runs: Vec<(String, PathBuf)> = names.iter().map(|n| (n.clone(), dir.join(n))).collect();
+        crate::report::command::after_compare(&dir, &runs)?;
+    }
     let failed = rows.iter().filter(|r| r.outcome.error.is_some()).count();
     if failed > 0 {
         for r in rows.iter().filter(|r| r.outcome.error.is_some()) {

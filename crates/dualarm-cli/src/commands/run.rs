@@ -18,6 +18,10 @@ pub struct RunArgs {
     /// a new folder runs/<scenario name>-<UTC yyyymmdd-hhmmss>.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+
+    /// Skip the figures (PNG and SVG) and report.html (`dualarm report DIR` makes them later).
+    #[arg(long)]
+    pub no_plots: bool,
 }
 
 /// Runs the scenario; exit code 0, or 1 when the run failed numerically.
@@ -41,6 +45,9 @@ pub fn execute(args: &RunArgs) -> Result<u8, CliError> {
     let outcome = run::run_into(ex, &dir)?;
     print!("{}", run::table::render(&outcome));
     report(&outcome);
+    if !args.no_plots {
+        crate::report::command::after_run(&outcome.dir, outcome.error.is_some())?;
+    }
     Ok(if outcome.error.is_some() { EXIT_RUN_FAILED } else { 0 })
 }
 

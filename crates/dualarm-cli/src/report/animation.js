@@ -142,7 +142,13 @@
     // labels
     ctx.fillStyle = '#222'; ctx.font = '15px sans-serif';
     var t = num(fr.t[i]);
-    ctx.fillText(run.label + '   t = ' + t.toFixed(3) + ' s   f1 = ' + num(fr.f1[i]).toFixed(2) + ' N   f2 = ' + num(fr.f2[i]).toFixed(2) + ' N', 10, 20);
+    var ex = (num(fr.x_d[i]) - x) * 1000, ey = (num(fr.y_d[i]) - y) * 1000, et = num(fr.theta_d[i]) - th;
+    ctx.fillText(run.label + '   t = ' + t.toFixed(3) + ' s   e = (' + ex.toFixed(2) + ' mm, ' + ey.toFixed(2) + ' mm, ' + et.toFixed(4) + ' rad)   f1 = ' +
+      num(fr.f1[i]).toFixed(1) + ' N   f2 = ' + num(fr.f2[i]).toFixed(1) + ' N', 10, 20);
+    if (fr.held && fr.held[i] === 0) {
+      ctx.fillStyle = '#b3261e'; ctx.font = 'bold 18px sans-serif';
+      ctx.fillText('object dropped', 10, 44);
+    }
     ctx.fillStyle = '#555'; ctx.font = '12px sans-serif';
     ctx.fillText('arrow of 0.1 m = ' + (view.mPerN > 0 ? (0.1 / view.mPerN).toFixed(2) : '0') + ' N   ·   dashed: desired pose z_d and planned path', 10, canvas.height - 8);
     timeEl.textContent = 't = ' + t.toFixed(3) + ' s';

@@ -1,7 +1,8 @@
 //! The data the report's animation draws: the run's geometry (bases, link
 //! lengths, object size, contact offsets Y_i of eq. 1) and, for at most
 //! [`MAX_FRAMES`] evenly spaced samples, the pose z, the planned pose z_d, the
-//! joint angles q and the contact forces (f_i, λ_i). The page's script
+//! joint angles q, the contact forces (f_i, λ_i) and whether the object is
+//! still held (when recorded). The page's script
 //! (`animation.js`) rebuilds the arms by forward kinematics.
 
 use serde_json::{json, Value};
@@ -63,6 +64,9 @@ pub fn run_animation(label: &str, run: &RunData, max_frames: usize) -> Value {
     for (name, decimals) in FRAME_COLUMNS {
         let col = run.col(name);
         frames.insert(name.to_string(), Value::Array(idx.iter().map(|&i| rounded(col[i], decimals)).collect()));
+    }
+    if let Some(held) = run.opt("held") {
+        frames.insert("held".into(), Value::Array(idx.iter().map(|&i| rounded(held[i], 0)).collect()));
     }
     let sc = &run.scenario;
     let lengths = |links: &[dualarm::arm::Link]| links.iter().map(|l| l.length).collect::<Vec<_>>();

@@ -1,7 +1,7 @@
 //! `dualarm report DIR`: rebuild the figures and `report.html` of a run
 //! folder, or of a compare folder, from the files in it.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use clap::Args;
 
@@ -27,6 +27,29 @@ pub fn execute(args: &ReportArgs) -> Result<u8, ReportError> {
     };
     println!("{}", summary_line(&files));
     Ok(0)
+}
+
+/// The report at the end of `dualarm run`. A run that failed numerically
+/// keeps its exit code: a report it cannot have (no row recorded) is a warning.
+pub fn after_run(dir: &Path, failed: bool) -> Result<(), ReportError> {
+    match write_run_report(dir) {
+        Ok(files) => {
+            println!("{}", summary_line(&files));
+            Ok(())
+        }
+        Err(e) if failed => {
+            eprintln!("warning: no figures nor report for the failed run: {e}");
+            Ok(())
+        }
+        Err(e) => Err(e),
+    }
+}
+
+/// The report at the end of `dualarm compare`.
+pub fn after_compare(dir: &Path, runs: &[(String, PathBuf)]) -> Result<(), ReportError> {
+    let files = write_compare_report(dir, runs)?;
+    println!("{}", summary_line(&files));
+    Ok(())
 }
 
 /// "wrote N figures (PNG and SVG) and DIR/report.html".

@@ -2,7 +2,7 @@
 //! `summary.json` as loose JSON, and the resolved `scenario.toml`.
 
 use std::collections::HashMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use dualarm::Scenario;
 
@@ -24,10 +24,6 @@ pub const REQUIRED: [&str; 31] = [
 /// One run folder, read.
 #[derive(Debug, Clone)]
 pub struct RunData {
-    /// The folder.
-    pub dir: PathBuf,
-    /// Column names, in file order.
-    pub names: Vec<String>,
     columns: HashMap<String, Vec<f64>>,
     /// `summary.json` (Null when the file is absent).
     pub summary: serde_json::Value,
@@ -39,7 +35,7 @@ impl RunData {
     /// Reads `dir/timeseries.csv`, `dir/summary.json` (optional) and `dir/scenario.toml`.
     pub fn load(dir: &Path) -> Result<Self, ReportError> {
         let csv_path = dir.join(TIMESERIES_FILE);
-        let (names, columns) = read_columns(&csv_path)?;
+        let columns = read_columns(&csv_path)?;
         for name in REQUIRED {
             if !columns.contains_key(name) {
                 return Err(ReportError::format(&csv_path, format!("missing column `{name}` (the header must name the columns of dualarm::record::COLUMNS)")));
@@ -60,7 +56,7 @@ impl RunData {
         if scenario.arms.left.links.is_empty() || scenario.arms.right.links.is_empty() {
             return Err(ReportError::format(&scenario_path, "arms.left.links and arms.right.links must each hold at least one link"));
         }
-        Ok(Self { dir: dir.to_path_buf(), names, columns, summary, scenario })
+        Ok(Self { columns, summary, scenario })
     }
 
     /// Number of rows.
@@ -111,8 +107,8 @@ impl RunData {
 /// Columns by name.
 type Columns = HashMap<String, Vec<f64>>;
 
-/// Reads a CSV of numbers with a header: the names, and each column by name.
-fn read_columns(path: &Path) -> Result<(Vec<String>, Columns), ReportError> {
+/// Reads a CSV of numbers with a header: each column by name.
+fn read_columns(path: &Path) -> Result<Columns, ReportError> {
     let mut reader = csv::ReaderBuilder::new().has_headers(true).from_path(path).map_err(|e| csv_error(path, e))?;
     let names: Vec<String> = reader.headers().map_err(|e| csv_error(path, e))?.iter().map(|s| s.trim().to_string()).collect();
     let mut seen = HashMap::new();
@@ -133,7 +129,7 @@ fn read_columns(path: &Path) -> Result<(Vec<String>, Columns), ReportError> {
             data[k].push(v);
         }
     }
-    Ok((names.clone(), names.into_iter().zip(data).collect()))
+    Ok(names.into_iter().zip(data).collect())
 }
 
 fn csv_error(path: &Path, e: csv::Error) -> ReportError {

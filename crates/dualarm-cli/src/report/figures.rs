@@ -105,7 +105,8 @@ fn contact_forces(run: &RunData) -> Figure {
 fn traction(run: &RunData) -> Figure {
     let names = [("traction1", "contact 1", 0), ("traction2", "contact 2", 3)];
     let finite_max = names.iter().filter_map(|(c, _, _)| run.opt(c)).flatten().filter(|v| v.is_finite()).fold(0.0f64, |m, v| m.max(*v));
-    let clip = if finite_max > 0.0 { finite_max.min(TRACTION_CLIP) } else { TRACTION_CLIP };
+    // above every finite value (so a clipped sample stands out), at most TRACTION_CLIP
+    let clip = if finite_max > 0.0 { (1.2 * finite_max).min(TRACTION_CLIP) } else { TRACTION_CLIP };
     let mut clipped = 0usize;
     let mut series = Vec::new();
     for (c, label, color) in names {
@@ -123,7 +124,7 @@ fn traction(run: &RunData) -> Figure {
             vec![
                 Series::new("contact 1", run.t(), &y1, 0, Stroke::Solid),
                 Series::new("contact 2", run.t(), &y2, 3, Stroke::Solid),
-                constant(run, "slip limit 1", 1.0, BLACK_INDEX),
+                constant(run, "slip limit", 1.0, BLACK_INDEX),
             ],
         ));
     }

@@ -234,8 +234,12 @@ pub fn compare_page(dir: &Path, runs: &[(String, RunData)], paths: &[(String, Pa
     );
     for ((label, run), (_, path)) in runs.iter().zip(paths) {
         let tau = (1..=6).map(|k| run.max_abs(&format!("tau{k}"))).fold(0.0, f64::max);
-        let link = relative_link(dir, &path.join(super::REPORT_FILE));
-        let report = if path.join(super::REPORT_FILE).is_file() { format!("<a href=\"{}\">report</a>", esc(&link)) } else { String::new() };
+        let page = path.join(super::REPORT_FILE);
+        let report = if page.is_file() {
+            format!("<a href=\"{}\">report</a>", esc(&relative_link(dir, &page)))
+        } else {
+            format!("<a href=\"{}\">folder</a>", esc(&relative_link(dir, path)))
+        };
         let _ = writeln!(
             s,
             "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{report}</td></tr>",
@@ -249,7 +253,7 @@ pub fn compare_page(dir: &Path, runs: &[(String, RunData)], paths: &[(String, Pa
             num(tau, 3)
         );
     }
-    s.push_str("</tbody>\n</table>\n</section>\n");
+    s.push_str("</tbody>\n</table>\n<p class=\"note\">A variant's own figures and report: <code>dualarm report DIR/&lt;variant&gt;</code>.</p>\n</section>\n");
     s.push_str(&animation_section(true));
     s.push_str(&figures_section(figs, rendered));
     let frames = (MAX_FRAMES / runs.len().max(1)).clamp(300, MAX_FRAMES);

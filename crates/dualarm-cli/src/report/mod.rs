@@ -176,14 +176,6 @@ fn listed_runs(dir: &Path) -> Option<Vec<(String, PathBuf)>> {
     (!runs.is_empty()).then_some(runs)
 }
 
-/// Rebuilds the report of `dir`, a run folder or a compare folder.
-pub fn rebuild(dir: &Path) -> Result<ReportFiles, ReportError> {
-    match detect(dir)? {
-        FolderKind::Run => write_run_report(dir),
-        FolderKind::Compare(runs) => write_compare_report(dir, &runs),
-    }
-}
-
 /// Writes `bytes` to `path` through a temporary file in the same folder and a rename.
 pub(crate) fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), ReportError> {
     let tmp = temp_name(path);

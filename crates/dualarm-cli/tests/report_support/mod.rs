@@ -1,5 +1,5 @@
-//! Shared by the report tests: a run folder made with the library alone (the
-//! same three files `dualarm run` writes), and checks of figure files.
+//! Shared by the report tests: running the `dualarm` binary, and checks of
+//! figure files (PNG chunks, SVG structure and text).
 
 #![allow(dead_code)]
 
@@ -7,9 +7,7 @@ pub mod browser;
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-
-use dualarm::record::{Recorder, Summary, COLUMNS};
-use dualarm::Scenario;
+use std::process::{Command, Output, Stdio};
 
 /// A fresh, empty folder under the target dir for one test's output.
 pub fn out_dir(name: &str) -> PathBuf {
@@ -19,44 +17,31 @@ pub fn out_dir(name: &str) -> PathBuf {
     dir
 }
 
-/// Runs `sc` with the library and writes `timeseries.csv`, `summary.json`
-/// and `scenario.toml` into `dir` in the format of a run folder.
-pub fn write_run_folder(dir: &Path, sc: &Scenario) {
-    let mut ex = sc.build().expect("a valid scenario");
-    let mut rec = Recorder::with_capacity(ex.steps);
-    let result = ex.run(&mut rec);
-    let s = Summary::of(&rec.samples);
-    let mut csv = COLUMNS.join(",");
-    csv.push('\n');
-    for row in &rec.samples {
-        let fields: Vec<String> = row.0.iter().map(|v| format!("{v}")).collect();
-        csv.push_str(&fields.join(","));
-        csv.push('\n');
+/// Runs the `dualarm` binary; panics with its output unless it exits with `code`.
+pub fn dualarm(args: &[&str], code: i32) -> Output {
+    let out = Command::new(env!("CARGO_BIN_EXE_dualarm")).args(args).stdin(Stdio::null()).output().expect("start dualarm");
+    if out.status.code() != Some(code) {
+        panic!(
+            "dualarm {} exited with {:?}, expected {code}\nstdout:\n{}\nstderr:\n{}",
+            args.join(" "),
+            out.status.code(),
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        );
     }
-    std::fs::write(dir.join("timeseries.csv"), csv).unwrap();
-    let (status, error) = match &result {
-        Ok(_) => ("completed", serde_json::Value::Null),
-        Err(e) => ("failed", serde_json::Value::String(e.to_string())),
-    };
-    let summary = serde_json::json!({
-        "max_abs_error": { "x": s.max_abs_error[0], "y": s.max_abs_error[1], "theta": s.max_abs_error[2] },
-        "final_abs_error": { "x": s.final_abs_error[0], "y": s.final_abs_error[1], "theta": s.final_abs_error[2] },
-        "min_normal_force": { "f1": s.min_normal_force[0], "f2": s.min_normal_force[1] },
-        "max_abs_torque": s.max_abs_torque,
-        "steps": s.steps,
-        "wall_time_s": 0.01,
-        "status": status,
-        "error": error,
-    });
-    std::fs::write(dir.join("summary.json"), serde_json::to_string_pretty(&summary).unwrap()).unwrap();
-    std::fs::write(dir.join("scenario.toml"), toml::to_string(sc).unwrap()).unwrap();
+    out
 }
 
-/// The reference scenario, shortened to `duration` seconds.
-pub fn reference(duration: f64) -> Scenario {
-    let mut sc = Scenario::default();
-    sc.sim.duration = duration;
-    sc
+/// `path` as a command-line argument.
+pub fn arg(path: &Path) -> &str {
+    path.to_str().expect("a UTF-8 test path")
+}
+
+/// The files of `dir` whose name ends with `ext`, sorted.
+pub fn files_with(dir: &Path, ext: &str) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(dir).unwrap().filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.to_string_lossy().ends_with(ext)).collect();
+    v.sort();
+    v
 }
 
 /// Checks a PNG file: the signature, and an IHDR chunk with a non-zero size.
