@@ -1,0 +1,149 @@
+//! A sweep folder on disk, made to survive being killed at any moment:
+//!
+//! * `sweep.json`, the manifest: every argument that changes a result
+//!   (scenario text, --set, --grid, --random, --samples, --seed, --shard),
+//!   written once through a temporary file; a restart must match it.
+//! * `journal.csv`, append-only: one line per finished run (its results.csv
+//!   row), each written whole and `fsync`'d before the next. A line cut short
+//!   by a kill is dropped on restart, so at most the runs in flight are lost.
+//! * `results.csv`, rebuilt from the journal in run-index order at the end
+//!   (temporary file, then rename): the same bytes however the runs were
+//!   scheduled, split or interrupted.
+
+use std::collections::BTreeMap;
+use std::fs::{File, OpenOptions};
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use super::plan::Shard;
+use crate::output::{write_atomic, OutputError};
+
+/// Manifest file name.
+pub const MANIFEST: &str = "sweep.json";
+/// Journal file name.
+pub const JOURNAL: &str = "journal.csv";
+/// Results file name.
+pub const RESULTS: &str = "results.csv";
+
+/// The arguments that determine a sweep's results.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Manifest {
+    /// Format version.
+    pub version: u32,
+    /// The scenario file's text ("" for the built-in scenario) and its name.
+    pub scenario_text: String,
+    /// The scenario file's path as given (None: built-in).
+    pub scenario_path: Option<String>,
+    /// --set arguments, in order.
+    pub sets: Vec<String>,
+    /// --grid arguments.
+    pub grid: Vec<String>,
+    /// --random arguments.
+    pub random: Vec<String>,
+    /// --samples.
+    pub samples: usize,
+    /// --seed.
+    pub seed: u64,
+    /// --shard (None: every run).
+    pub shard: Option<Shard>,
+    /// Number of runs of the whole sweep (all shards).
+    pub runs: usize,
+}
+
+fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> OutputError + '_ {
+    move |source| OutputError { path: path.to_path_buf(), source }
+}
+
+/// Reads `dir/sweep.json` (None when absent).
+pub fn read_manifest(dir: &Path) -> Result<Option<Manifest>, String> {
+    let path = dir.join(MANIFEST);
+    match std::fs::read_to_string(&path) {
+        Ok(text) => serde_json::from_str(&text).map(Some).map_err(|e| format!("{} is not a sweep manifest: {e}", path.display())),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
+        Err(e) => Err(format!("cannot read {}: {e}", path.display())),
+    }
+}
+
+/// Writes `dir/sweep.json` through a temporary file.
+pub fn write_manifest(dir: &Path, m: &Manifest) -> Result<(), OutputError> {
+    let text = serde_json::to_string_pretty(m).map_err(|e| OutputError { path: dir.join(MANIFEST), source: std::io::Error::other(e) })?;
+    write_atomic(dir, MANIFEST, |w| w.write_all(format!("{text}\n").as_bytes())).map(|_| ())
+}
+
+/// The run index at the start of a journal or results line.
+fn index_of(line: &str) -> Option<usize> {
+    line.split(',').next()?.parse().ok()
+}
+
+/// Reads the journal: every complete line by run index (the first of
+/// duplicates kept). A trailing line without its newline — a write cut short
+/// — is cut off the file, so the next append starts on a fresh line.
+pub fn read_journal(dir: &Path) -> Result<BTreeMap<usize, String>, OutputError> {
+    let path = dir.join(JOURNAL);
+    let mut text = String::new();
+    match File::open(&path) {
+        Ok(mut f) => {
+            f.read_to_string(&mut text).map_err(io_err(&path))?;
+        }
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(BTreeMap::new()),
+        Err(e) => return Err(OutputError { path, source: e }),
+    }
+    let complete = text.rfind('\n').map_or(0, |i| i + 1);
+    if complete < text.len() {
+        let f = OpenOptions::new().write(true).open(&path).map_err(io_err(&path))?;
+        f.set_len(complete as u64).map_err(io_err(&path))?;
+        f.sync_all().map_err(io_err(&path))?;
+    }
+    let mut rows = BTreeMap::new();
+    for line in text[..complete].lines() {
+        if let Some(i) = index_of(line) {
+            rows.entry(i).or_insert_with(|| line.to_string());
+        }
+    }
+    Ok(rows)
+}
+
+/// The append-only journal of a sweep in progress.
+pub struct Journal {
+    file: File,
+    path: PathBuf,
+}
+
+impl Journal {
+    /// Opens `dir/journal.csv` for appending (created if absent).
+    pub fn open(dir: &Path) -> Result<Self, OutputError> {
+        let path = dir.join(JOURNAL);
+        let file = OpenOptions::new().create(true).append(true).open(&path).map_err(io_err(&path))?;
+        Ok(Self { file, path })
+    }
+
+    /// Appends one row (without its newline) in a single write, then syncs it to disk.
+    pub fn append(&mut self, row: &str) -> Result<(), OutputError> {
+        let line = format!("{row}\n");
+        self.file.write_all(line.as_bytes()).map_err(io_err(&self.path))?;
+        self.file.sync_data().map_err(io_err(&self.path))
+    }
+}
+
+/// Writes `dir/results.csv`: `header`, then `rows` in run-index order.
+pub fn write_results(dir: &Path, header: &str, rows: &BTreeMap<usize, String>) -> Result<PathBuf, OutputError> {
+    write_atomic(dir, RESULTS, |w| {
+        writeln!(w, "{header}")?;
+        for row in rows.values() {
+            writeln!(w, "{row}")?;
+        }
+        Ok(())
+    })
+}
+
+/// A CSV field: quoted (with doubled quotes) when it holds a comma, a quote or a line break.
+pub fn csv_field(s: &str) -> String {
+    let s = s.replace(['\n', '\r'], " ");
+    if s.contains([',', '"']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s
+    }
+}

@@ -1,0 +1,370 @@
+//! `dualarm sweep` and `dualarm merge`: hundreds of runs of one scenario over
+//! a grid of values and random draws, in parallel, in memory (library
+//! `Experiment::run` + `Summary::of`; no per-run folder), into one
+//! results.csv — resumable after a kill ([`journal`]), reproducible whatever
+//! `--jobs` ([`plan`]), and splittable into `--shard K/N` slices that
+//! `dualarm merge` joins into the same results.csv.
+
+pub mod figures;
+pub mod journal;
+pub mod plan;
+
+use std::collections::BTreeMap;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+use clap::Args;
+use dualarm::record::{Recorder, Summary};
+use rayon::prelude::*;
+
+use crate::args::ScenarioArgs;
+use crate::commands::compare::Vary;
+use crate::error::CliError;
+use crate::scenario_file::ConfigError;
+use journal::{csv_field, Journal, Manifest};
+use plan::{Plan, Random, Shard};
+
+/// Options of `dualarm sweep`.
+#[derive(Debug, Clone, Args)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+
+    /// A grid key and its values, `KEY=V1,V2,...` (as --vary of compare).
+    /// Repeat for a grid: every combination runs.
+    #[arg(long = "grid", value_name = "KEY=V1,V2,...")]
+    pub grid: Vec<String>,
+
+    /// A key drawn at random for each run, `KEY=uniform(A,B)`. Repeatable.
+    #[arg(long = "random", value_name = "KEY=uniform(A,B)")]
+    pub random: Vec<String>,
+
+    /// Random draws per grid combination (default 1).
+    #[arg(long, default_value_t = 1)]
+    pub samples: usize,
+
+    /// Seed of the random draws; run i's values depend only on (seed, i).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+
+    /// Worker threads (default: every core).
+    #[arg(long)]
+    pub jobs: Option<usize>,
+
+    /// Run only the K-th of N disjoint slices (run index ≡ K − 1 mod N); `dualarm merge` joins them.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+
+    /// Output folder (created if needed). Restarting with the same arguments
+    /// and folder continues an interrupted sweep. Default: runs/sweep-<scenario name>-<UTC time>.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+
+    /// Skip the figures.
+    #[arg(long)]
+    pub no_plots: bool,
+}
+
+/// Options of `dualarm merge`.
+#[derive(Debug, Clone, Args)]
+pub struct MergeArgs {
+    /// The shard folders of one sweep (`--shard 1/N` … `N/N`), each finished.
+    #[arg(value_name = "DIR", required = true)]
+    pub dirs: Vec<PathBuf>,
+
+    /// The folder of the merged sweep.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+
+    /// Skip the figures.
+    #[arg(long)]
+    pub no_plots: bool,
+}
+
+fn invalid(msg: String) -> CliError {
+    CliError::Config(ConfigError::Invalid(msg))
+}
+
+/// The header of results.csv.
+fn header(keys: &[String]) -> String {
+    let mut cols = vec!["run".to_string()];
+    cols.extend(keys.iter().map(|k| csv_field(k)));
+    cols.extend(
+        ["max_e_x", "max_e_y", "max_e_theta", "final_e_x", "final_e_y", "final_e_theta", "min_f1", "min_f2", "max_tau", "status", "reason"].map(String::from),
+    );
+    cols.join(",")
+}
+
+/// One run, in memory: its results.csv row.
+fn run_row(text: &str, origin: &str, stem: Option<&str>, base_sets: &[String], index: usize, settings: &[(String, String)]) -> String {
+    let sets: Vec<String> = base_sets.iter().cloned().chain(settings.iter().map(|(k, v)| format!("{k}={v}"))).collect();
+    let mut fields = vec![index.to_string()];
+    fields.extend(settings.iter().map(|(_, v)| csv_field(v)));
+    let built = crate::scenario_file::resolve(text, origin, stem, &sets).map_err(|e| e.to_string()).and_then(|s| s.build().map_err(|e| e.to_string()));
+    let (summary, status, reason) = match built {
+        Err(e) => (None, "failed", format!("invalid: {e}")),
+        Ok(mut ex) => {
+            let mut rec = Recorder::with_capacity(ex.steps);
+            let result = ex.run(&mut rec);
+            let s = Summary::of(&rec.samples);
+            match result {
+                Ok(()) => (Some(s), "ok", String::new()),
+                Err(e) => (Some(s), "failed", e.to_string()),
+            }
+        }
+    };
+    let nums: Vec<f64> = match &summary {
+        Some(s) => [s.max_abs_error.as_slice(), &s.final_abs_error, &s.min_normal_force, &[s.max_abs_torque]].concat(),
+        None => vec![f64::NAN; 9],
+    };
+    fields.extend(nums.iter().map(|v| v.to_string()));
+    fields.push(status.to_string());
+    fields.push(csv_field(&reason));
+    fields.join(",")
+}
+
+/// The scenario text, its origin for messages, and its file stem.
+fn scenario_text(args: &ScenarioArgs) -> Result<(String, String, Option<String>), CliError> {
+    match &args.scenario {
+        None => Ok((String::new(), "built-in scenarios/paper.toml".into(), None)),
+        Some(p) => {
+            let text = std::fs::read_to_string(p).map_err(|e| ConfigError::Read { path: p.display().to_string(), message: e.to_string() })?;
+            Ok((text, p.display().to_string(), p.file_stem().map(|s| s.to_string_lossy().into_owned())))
+        }
+    }
+}
+
+/// Runs (or continues) a sweep; exit code 0 (failed runs are rows, not errors).
+pub fn execute(args: &SweepArgs) -> Result<u8, CliError> {
+    if args.samples == 0 {
+        return Err(invalid("--samples 0: expected at least 1 draw per grid combination".into()));
+    }
+    if args.jobs == Some(0) {
+        return Err(invalid("--jobs 0: expected at least 1 worker thread".into()));
+    }
+    if args.grid.is_empty() && args.random.is_empty() {
+        return Err(invalid("nothing to sweep: give at least one --grid KEY=V1,V2,... or --random KEY=uniform(A,B)".into()));
+    }
+    let grid = args.grid.iter().map(|g| Vary::parse(g)).collect::<Result<Vec<_>, _>>()?;
+    let random = args.random.iter().map(|r| Random::parse(r)).collect::<Result<Vec<_>, _>>()?;
+    let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
+    let plan = Plan::new(grid, random, args.samples, args.seed);
+    let keys = plan.keys();
+    if let Some(k) = keys.iter().enumerate().find_map(|(i, k)| keys[..i].contains(k).then_some(k)) {
+        return Err(invalid(format!("key {k} is varied twice; give each key once")));
+    }
+    let (text, origin, stem) = scenario_text(&args.scenario)?;
+    let text_ref = if args.scenario.scenario.is_none() { crate::scenario_file::PAPER_TOML } else { text.as_str() };
+    // every grid value and the random ranges' ends must make a valid scenario file
+    let base = crate::scenario_file::resolve(text_ref, &origin, stem.as_deref(), &args.scenario.sets)?;
+    for combo in crate::commands::compare::combinations(&plan.grid) {
+        let mut sets = args.scenario.sets.clone();
+        sets.extend(combo.iter().map(|(k, v)| format!("{k}={v}")));
+        sets.extend(plan.random.iter().map(|r| format!("{}={:?}", r.key, r.low)));
+        crate::scenario_file::resolve(text_ref, &origin, stem.as_deref(), &sets)?;
+    }
+    let manifest = Manifest {
+        version: 1,
+        scenario_text: text.clone(),
+        scenario_path: args.scenario.scenario.as_ref().map(|p| p.display().to_string()),
+        sets: args.scenario.sets.clone(),
+        grid: args.grid.clone(),
+        random: args.random.clone(),
+        samples: args.samples,
+        seed: args.seed,
+        shard,
+        runs: plan.len(),
+    };
+    let dir = match &args.out {
+        Some(d) => {
+            crate::output::ensure_dir(d)?;
+            d.clone()
+        }
+        None => crate::output::new_run_dir(Path::new("runs"), &format!("sweep-{}", base.name))?,
+    };
+    match journal::read_manifest(&dir).map_err(invalid)? {
+        Some(m) if m == manifest => {}
+        Some(m) => {
+            return Err(invalid(format!(
+                "{} holds a different sweep ({}); use another --out folder, or the arguments it was started with",
+                dir.display(),
+                manifest_difference(&m, &manifest)
+            )))
+        }
+        None => journal::write_manifest(&dir, &manifest)?,
+    }
+    let done = journal::read_journal(&dir)?;
+    let todo: Vec<usize> = (0..plan.len()).filter(|&i| shard.is_none_or(|s| s.owns(i)) && !done.contains_key(&i)).collect();
+    let total = (0..plan.len()).filter(|&i| shard.is_none_or(|s| s.owns(i))).count();
+    eprintln!("sweep: {total} runs of `{}` into {} ({} already done)", base.name, dir.display(), total - todo.len());
+
+    let pool =
+        rayon::ThreadPoolBuilder::new().num_threads(args.jobs.unwrap_or(0)).build().map_err(|e| invalid(format!("cannot start the worker threads: {e}")))?;
+    let bar = progress_bar(total as u64, (total - todo.len()) as u64);
+    let journal = Mutex::new(Journal::open(&dir)?);
+    let result: Result<(), crate::output::OutputError> = pool.install(|| {
+        todo.par_iter().try_for_each(|&i| {
+            let row = run_row(text_ref, &origin, stem.as_deref(), &args.scenario.sets, i, &plan.settings(i));
+            let r = journal.lock().unwrap_or_else(|p| p.into_inner()).append(&row);
+            if let Some(b) = &bar {
+                b.inc(1);
+            }
+            r
+        })
+    });
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    result?;
+    finish(&dir, &keys, args.no_plots)
+}
+
+/// Rebuilds results.csv from the journal, draws the figures, prints a summary line.
+fn finish(dir: &Path, keys: &[String], no_plots: bool) -> Result<u8, CliError> {
+    let rows = journal::read_journal(dir)?;
+    let header = header(keys);
+    let path = journal::write_results(dir, &header, &rows)?;
+    let failed = count_failed(&rows);
+    if !no_plots {
+        let head: Vec<String> = header.split(',').map(String::from).collect();
+        let parsed: Vec<Vec<String>> = rows.values().map(|r| split_csv(r)).collect();
+        figures::draw(dir, keys, &head, &parsed)?;
+    }
+    println!("sweep: {} runs, {failed} failed; wrote {}", rows.len(), path.display());
+    Ok(0)
+}
+
+/// Rows whose status (the last field but one) is not `ok`.
+fn count_failed(rows: &BTreeMap<usize, String>) -> usize {
+    rows.values().filter(|r| split_csv(r).iter().rev().nth(1).map(String::as_str) != Some("ok")).count()
+}
+
+/// Splits one CSV line into fields (quotes as written by [`csv_field`]).
+fn split_csv(line: &str) -> Vec<String> {
+    let (mut out, mut cur, mut quoted, mut chars) = (Vec::new(), String::new(), false, line.chars().peekable());
+    while let Some(c) = chars.next() {
+        match (quoted, c) {
+            (true, '"') if chars.peek() == Some(&'"') => {
+                cur.push('"');
+                chars.next();
+            }
+            (true, '"') => quoted = false,
+            (false, '"') => quoted = true,
+            (false, ',') => out.push(std::mem::take(&mut cur)),
+            (_, c) => cur.push(c),
+        }
+    }
+    out.push(cur);
+    out
+}
+
+fn manifest_difference(a: &Manifest, b: &Manifest) -> String {
+    let fields: [(&str, bool); 8] = [
+        ("scenario file", a.scenario_text != b.scenario_text || a.scenario_path != b.scenario_path),
+        ("--set", a.sets != b.sets),
+        ("--grid", a.grid != b.grid),
+        ("--random", a.random != b.random),
+        ("--samples", a.samples != b.samples),
+        ("--seed", a.seed != b.seed),
+        ("--shard", a.shard != b.shard),
+        ("format version", a.version != b.version),
+    ];
+    let diff: Vec<&str> = fields.iter().filter(|(_, d)| *d).map(|(n, _)| *n).collect();
+    format!("its {} differ", diff.join(", "))
+}
+
+/// A progress bar with the time left, only when stderr is a terminal.
+fn progress_bar(total: u64, done: u64) -> Option<indicatif::ProgressBar> {
+    if !std::io::stderr().is_terminal() {
+        return None;
+    }
+    let bar = indicatif::ProgressBar::new(total);
+    let style = indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} elapsed, ETA {eta}")
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar());
+    bar.set_style(style);
+    bar.set_position(done);
+    bar.reset_eta();
+    Some(bar)
+}
+
+/// Joins the finished shard folders of one sweep into `--out`.
+pub fn execute_merge(args: &MergeArgs) -> Result<u8, CliError> {
+    let mut first: Option<Manifest> = None;
+    let mut shards: BTreeMap<u64, PathBuf> = BTreeMap::new();
+    let mut rows = BTreeMap::new();
+    for dir in &args.dirs {
+        let m = journal::read_manifest(dir)
+            .map_err(invalid)?
+            .ok_or_else(|| invalid(format!("{} is not a sweep folder (no {})", dir.display(), journal::MANIFEST)))?;
+        let Some(shard) = m.shard else { return Err(invalid(format!("{} is a whole sweep, not a --shard K/N slice", dir.display()))) };
+        let whole = Manifest { shard: None, ..m.clone() };
+        match &first {
+            None => first = Some(whole),
+            Some(f) if *f == whole => {}
+            Some(f) => {
+                return Err(invalid(format!(
+                    "{} is a shard of a different sweep than {} ({})",
+                    dir.display(),
+                    args.dirs[0].display(),
+                    manifest_difference(f, &whole)
+                )))
+            }
+        }
+        if let Some(other) = shards.insert(shard.k, dir.clone()) {
+            return Err(invalid(format!("{} and {} are both shard {}/{}", other.display(), dir.display(), shard.k, shard.n)));
+        }
+        let done = journal::read_journal(dir)?;
+        let want = (0..m.runs).filter(|&i| shard.owns(i)).count();
+        if done.len() != want {
+            return Err(invalid(format!(
+                "{} (shard {}/{}) is unfinished: {} of {want} runs; run its sweep again to complete it",
+                dir.display(),
+                shard.k,
+                shard.n,
+                done.len()
+            )));
+        }
+        rows.extend(done);
+    }
+    let m = first.ok_or_else(|| invalid("no folders to merge".into()))?;
+    let n = m_shard_count(&args.dirs)?;
+    let missing: Vec<String> = (1..=n).filter(|k| !shards.contains_key(k)).map(|k| format!("{k}/{n}")).collect();
+    if !missing.is_empty() {
+        return Err(invalid(format!("missing shards {}", missing.join(", "))));
+    }
+    crate::output::ensure_dir(&args.out)?;
+    journal::write_manifest(&args.out, &m)?;
+    let plan_keys = merged_keys(&m)?;
+    let header = header(&plan_keys);
+    journal::write_results(&args.out, &header, &rows)?;
+    let failed = count_failed(&rows);
+    if !args.no_plots {
+        let head: Vec<String> = header.split(',').map(String::from).collect();
+        let parsed: Vec<Vec<String>> = rows.values().map(|r| split_csv(r)).collect();
+        figures::draw(&args.out, &plan_keys, &head, &parsed)?;
+    }
+    println!("merge: {} shards, {} runs, {failed} failed; wrote {}", shards.len(), rows.len(), args.out.join(journal::RESULTS).display());
+    Ok(0)
+}
+
+/// N of the shards (they agree, checked by the manifests but N is per shard).
+fn m_shard_count(dirs: &[PathBuf]) -> Result<u64, CliError> {
+    let mut n = None;
+    for d in dirs {
+        let s = journal::read_manifest(d).map_err(invalid)?.and_then(|m| m.shard).map(|s| s.n);
+        match (n, s) {
+            (None, Some(v)) => n = Some(v),
+            (Some(a), Some(b)) if a != b => return Err(invalid(format!("{} is a slice of {b} shards, the others of {a}", d.display()))),
+            _ => {}
+        }
+    }
+    n.ok_or_else(|| invalid("no shard folders".into()))
+}
+
+/// The varied keys of a manifest's sweep, in results.csv order.
+fn merged_keys(m: &Manifest) -> Result<Vec<String>, CliError> {
+    let grid = m.grid.iter().map(|g| Vary::parse(g)).collect::<Result<Vec<_>, _>>()?;
+    let random = m.random.iter().map(|r| Random::parse(r)).collect::<Result<Vec<_>, _>>()?;
+    Ok(Plan::new(grid, random, m.samples, m.seed).keys())
+}

@@ -1,0 +1,161 @@
+//! What a sweep runs: the grid's combinations × `--samples` random draws,
+//! numbered by a run index, and the random values of each run drawn from a
+//! counter-based generator keyed by `(seed, run index)`, so a run's values do
+//! not depend on the order runs are taken in (nor on `--jobs` or `--shard`).
+
+use crate::commands::compare::{combinations, Vary};
+use crate::scenario_file::ConfigError;
+
+/// One `--random KEY=uniform(A,B)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Random {
+    /// Dotted key.
+    pub key: String,
+    /// Lower bound A.
+    pub low: f64,
+    /// Upper bound B (> A).
+    pub high: f64,
+}
+
+impl Random {
+    /// Parses `KEY=uniform(A,B)` with finite A < B.
+    pub fn parse(arg: &str) -> Result<Self, ConfigError> {
+        let bad = |m: &str| ConfigError::Invalid(format!("--random {arg}: {m}"));
+        let (key, dist) = arg.split_once('=').ok_or_else(|| bad("expected KEY=uniform(A,B)"))?;
+        let key = key.trim();
+        crate::scenario_file::check_key(key, &format!("--random {arg}"))?;
+        let inner =
+            dist.trim().strip_prefix("uniform(").and_then(|s| s.strip_suffix(')')).ok_or_else(|| bad("expected uniform(A,B), the only distribution"))?;
+        let (a, b) = inner.split_once(',').ok_or_else(|| bad("expected uniform(A,B) with two numbers"))?;
+        let num = |s: &str| s.trim().parse::<f64>().ok().filter(|v| v.is_finite());
+        let (Some(low), Some(high)) = (num(a), num(b)) else { return Err(bad("A and B must be finite numbers")) };
+        if low >= high {
+            return Err(bad(&format!("A = {low} must be less than B = {high}")));
+        }
+        Ok(Self { key: key.to_string(), low, high })
+    }
+}
+
+/// `--shard K/N`: the runs whose index is `K − 1` modulo N.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct Shard {
+    /// K, 1-based.
+    pub k: u64,
+    /// N ≥ 1.
+    pub n: u64,
+}
+
+impl Shard {
+    /// Parses `K/N` with 1 ≤ K ≤ N.
+    pub fn parse(arg: &str) -> Result<Self, ConfigError> {
+        let bad = || ConfigError::Invalid(format!("--shard {arg}: expected K/N with 1 <= K <= N, e.g. 2/8"));
+        let (k, n) = arg.split_once('/').ok_or_else(bad)?;
+        let (k, n): (u64, u64) = (k.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+        if k == 0 || k > n {
+            return Err(bad());
+        }
+        Ok(Self { k, n })
+    }
+
+    /// Whether run `index` belongs to this shard.
+    pub fn owns(&self, index: usize) -> bool {
+        index as u64 % self.n == self.k - 1
+    }
+}
+
+/// The splitmix64 output function (Steele, Lea & Flood 2014): a bijective mix of 64 bits.
+pub fn splitmix64(mut z: u64) -> u64 {
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// The `n`-th output of the splitmix64 stream seeded with `seed`, as a
+/// uniform number in [0, 1) with 53 random bits: counter-based, so any
+/// element is computed directly.
+pub fn uniform01(seed: u64, n: u64) -> f64 {
+    const GOLDEN: u64 = 0x9E37_79B9_7F4A_7C15;
+    let z = splitmix64(seed.wrapping_add(GOLDEN.wrapping_mul(n.wrapping_add(1))));
+    (z >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+}
+
+/// Every run of a sweep, by index.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plan {
+    /// The grid keys.
+    pub grid: Vec<Vary>,
+    /// The random keys.
+    pub random: Vec<Random>,
+    /// Random draws per grid combination.
+    pub samples: usize,
+    /// The seed.
+    pub seed: u64,
+    combos: Vec<Vec<(String, String)>>,
+}
+
+impl Plan {
+    /// The plan of `grid` × `samples` draws of `random`.
+    pub fn new(grid: Vec<Vary>, random: Vec<Random>, samples: usize, seed: u64) -> Self {
+        let combos = combinations(&grid);
+        Self { grid, random, samples, seed, combos }
+    }
+
+    /// Number of runs.
+    pub fn len(&self) -> usize {
+        self.combos.len() * self.samples
+    }
+
+    /// The varied keys, grid first, as the columns of results.csv.
+    pub fn keys(&self) -> Vec<String> {
+        self.grid.iter().map(|v| v.key.clone()).chain(self.random.iter().map(|r| r.key.clone())).collect()
+    }
+
+    /// The `(key, value)` settings of run `index`: its grid combination
+    /// (`index / samples`), then one draw per random key, the value written
+    /// with Rust's shortest round-trip form (a TOML float).
+    pub fn settings(&self, index: usize) -> Vec<(String, String)> {
+        let mut out = self.combos[index / self.samples].clone();
+        let k = self.random.len() as u64;
+        for (r, spec) in self.random.iter().enumerate() {
+            let u = uniform01(self.seed, index as u64 * k + r as u64);
+            let v = spec.low + (spec.high - spec.low) * u;
+            out.push((spec.key.clone(), format!("{v:?}")));
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn splitmix64_matches_the_reference_stream() {
+        // first outputs of the reference implementation seeded with 1234567
+        let mut s: u64 = 1234567;
+        let mut next = || {
+            s = s.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            splitmix64(s)
+        };
+        assert_eq!(next(), 6457827717110365317);
+        assert_eq!(next(), 3203168211198807973);
+    }
+
+    #[test]
+    fn uniform_is_in_range_and_counter_based() {
+        let xs: Vec<f64> = (0..1000).map(|n| uniform01(7, n)).collect();
+        assert!(xs.iter().all(|x| (0.0..1.0).contains(x)));
+        let mean = xs.iter().sum::<f64>() / 1000.0;
+        assert!((mean - 0.5).abs() < 0.05, "{mean}");
+        assert_eq!(uniform01(7, 500), xs[500]);
+        assert_ne!(uniform01(8, 500), xs[500]);
+    }
+
+    #[test]
+    fn bad_arguments_name_the_problem() {
+        assert!(Random::parse("model.deviation=uniform(0.3,0.1)").unwrap_err().to_string().contains("less than"));
+        assert!(Random::parse("model.deviation=normal(0,1)").unwrap_err().to_string().contains("uniform(A,B)"));
+        assert!(Shard::parse("3/2").is_err() && Shard::parse("0/2").is_err() && Shard::parse("x").is_err());
+        assert_eq!(Shard::parse("2/3").unwrap(), Shard { k: 2, n: 3 });
+    }
+}
