@@ -10,6 +10,7 @@ mod output;
 mod report;
 mod run;
 mod scenario_file;
+mod sweep;
 
 use std::process::ExitCode;
 
@@ -36,6 +37,10 @@ enum Command {
     Keys,
     /// Rebuild the figures and report.html of a run folder or a compare folder.
     Report(report::command::ReportArgs),
+    /// Run a scenario hundreds of times over a grid and random draws (parallel, resumable) into results.csv.
+    Sweep(sweep::SweepArgs),
+    /// Join the folders of `sweep --shard K/N` runs into one results.csv.
+    Merge(sweep::MergeArgs),
 }
 
 fn main() -> ExitCode {
@@ -49,6 +54,8 @@ fn main() -> ExitCode {
             Ok(0)
         }
         Command::Report(a) => report::command::execute(a).map_err(error::CliError::from),
+        Command::Sweep(a) => sweep::execute(a),
+        Command::Merge(a) => sweep::execute_merge(a),
     };
     match result {
         Ok(code) => ExitCode::from(code),
