@@ -9,7 +9,9 @@ use std::time::{Duration, Instant};
 /// Panics with what to install when there is none: this test must not pass without it.
 pub fn chromium() -> PathBuf {
     if let Some(p) = std::env::var_os("DUALARM_CHROMIUM") {
-        return PathBuf::from(p);
+        let p = PathBuf::from(p);
+        assert!(p.is_file(), "DUALARM_CHROMIUM = {} is not a file; {INSTALL}", p.display());
+        return p;
     }
     let std_path = Path::new("/usr/bin/chromium");
     if std_path.is_file() {
@@ -23,12 +25,13 @@ pub fn chromium() -> PathBuf {
             }
         }
     }
-    panic!(
-        "chromium not found: the report's browser test needs Debian's chromium package. Install it with \
-         `apt-get update && apt-get install -y --no-install-recommends chromium` (.ci/run does this), \
-         or set DUALARM_CHROMIUM to a Chromium binary."
-    );
+    panic!("chromium not found: {INSTALL}");
 }
+
+/// What to do when there is no browser.
+const INSTALL: &str = "the report's browser test needs Debian's chromium package. Install it with \
+     `apt-get update && apt-get install -y --no-install-recommends chromium` (.ci/run does this), \
+     or set DUALARM_CHROMIUM to a Chromium binary.";
 
 /// What one headless run printed.
 pub struct BrowserRun {
@@ -79,7 +82,7 @@ pub fn run(work: &Path, profile: &str, url: &str, extra: &[&str]) -> BrowserRun 
     .stdin(Stdio::null())
     .stdout(Stdio::piped())
     .stderr(Stdio::piped());
-    let mut child = cmd.spawn().unwrap_or_else(|e| panic!("cannot start chromium: {e}"));
+    let mut child = cmd.spawn().unwrap_or_else(|e| panic!("cannot start chromium: {e}; {INSTALL}"));
     let mut out = child.stdout.take().unwrap();
     let mut err = child.stderr.take().unwrap();
     let t_out = std::thread::spawn(move || {
