@@ -12,7 +12,7 @@ use crate::scenario_file::{reference_value, KeyPath, Segment};
 pub struct Key {
     /// Dotted path; `[k]` stands for any index of an array of tables.
     pub path: &'static str,
-    /// SI unit ("" for a pure number, "-" for text).
+    /// SI unit ("" for a pure number, printed "1"; "-" for text).
     pub unit: &'static str,
     /// What it means, in one line.
     pub meaning: &'static str,
@@ -124,7 +124,8 @@ pub fn default_of(key: &Key, leaves: &[(String, Value)]) -> String {
 /// Prints the table: key, default, unit, meaning.
 pub fn print_keys() {
     let reference = leaves(&reference_value());
-    let rows: Vec<[String; 4]> = KEYS.iter().map(|k| [k.path.to_string(), default_of(k, &reference), k.unit.to_string(), k.meaning.to_string()]).collect();
+    let unit = |k: &Key| if k.unit.is_empty() { "1".to_string() } else { k.unit.to_string() };
+    let rows: Vec<[String; 4]> = KEYS.iter().map(|k| [k.path.to_string(), default_of(k, &reference), unit(k), k.meaning.to_string()]).collect();
     let w0 = rows.iter().map(|r| r[0].len()).max().unwrap_or(0);
     let w1 = rows.iter().map(|r| r[1].chars().count()).max().unwrap_or(0).min(40);
     let w2 = rows.iter().map(|r| r[2].len()).max().unwrap_or(0);

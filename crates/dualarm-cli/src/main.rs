@@ -44,6 +44,7 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    output::quiet_on_closed_stdout();
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Run(a) => commands::run::execute(a),
