@@ -103,10 +103,9 @@ impl Controller for AdaptiveController {
         let g = &self.gains;
         let err = TrackingError::new(kin, r, &g.lambda);
         let xi = joint_error(kin, &err.s);
-        let theta = kin.z.z;
         let grasp = &self.model.grasp;
-        let e_pinv = grasp.grasp_matrix_pinv(theta);
-        let jbt = grasp.force_jacobian_t(theta, &kin.j);
+        let e_pinv = grasp.grasp_matrix_pinv_sc(kin.theta);
+        let jbt = grasp.force_jacobian_t_sc(kin.theta, &kin.j);
         let jbt_epinv = force_map(&jbt, &e_pinv);
         let a = r.zdd + g.lambda.component_mul(&err.ed);
         let v = r.zd + g.lambda.component_mul(&err.e);
@@ -120,7 +119,7 @@ impl Controller for AdaptiveController {
             let w_hat = &state[..nw];
             tau += n.net.output(w_hat, &self.h);
             n.net.weight_rate(&self.h, &xi, &mut dstate[..nw]);
-            out.w_hat_norm = w_hat.iter().map(|w| w * w).sum::<f64>().sqrt();
+            out.w_hat_norm = RbfNetwork::weight_norm(w_hat);
         }
         if self.object_model {
             let sigma_hat = Vector2::new(state[nw], state[nw + 1]);
