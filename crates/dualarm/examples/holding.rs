@@ -11,10 +11,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let cases: [(&str, PlantKind, Squeeze); 6] = [
         ("rigid, squeeze off", PlantKind::Rigid, Squeeze::Off),
         ("pads, squeeze off", PlantKind::Friction, Squeeze::Off),
-        ("pads, squeeze auto", PlantKind::Friction, Squeeze::Auto),
+        ("pads, squeeze auto", PlantKind::Friction, Squeeze::AutoForces),
         ("pads, squeeze 100", PlantKind::Friction, Squeeze::Constant(100.0)),
         ("pads, squeeze 1000", PlantKind::Friction, Squeeze::Constant(1000.0)),
-        ("pads, squeeze auto-pad", PlantKind::Friction, Squeeze::AutoPad),
+        ("pads, squeeze auto", PlantKind::Friction, Squeeze::Auto),
     ];
     for (name, kind, squeeze) in cases {
         let mut sc = Scenario::default();

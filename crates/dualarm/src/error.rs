@@ -29,12 +29,21 @@ impl ParamError {
     }
 }
 
+/// " (unit)" or nothing for a dimensionless quantity.
+fn unit_suffix(unit: &str) -> String {
+    if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" ({unit})")
+    }
+}
+
 /// Checks that `value` is finite and strictly positive.
 pub fn positive(field: &str, value: f64, unit: &str) -> Result<f64, ParamError> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
-        Err(ParamError::new(field, value, format!("a finite positive number ({unit})")))
+        Err(ParamError::new(field, value, format!("a finite positive number{}", unit_suffix(unit))))
     }
 }
 
@@ -43,7 +52,7 @@ pub fn non_negative(field: &str, value: f64, unit: &str) -> Result<f64, ParamErr
     if value.is_finite() && value >= 0.0 {
         Ok(value)
     } else {
-        Err(ParamError::new(field, value, format!("a finite number >= 0 ({unit})")))
+        Err(ParamError::new(field, value, format!("a finite number >= 0{}", unit_suffix(unit))))
     }
 }
 
@@ -52,7 +61,7 @@ pub fn finite(field: &str, value: f64, unit: &str) -> Result<f64, ParamError> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(ParamError::new(field, value, format!("a finite number ({unit})")))
+        Err(ParamError::new(field, value, format!("a finite number{}", unit_suffix(unit))))
     }
 }
 

@@ -178,7 +178,7 @@ impl Scenario {
                     format!("\"off\" for controller.kind = {:?}, which has no desired contact forces (paper and paper-no-nn do)", c.kind),
                 ));
             }
-            Squeeze::Auto | Squeeze::AutoPad => {
+            Squeeze::AutoForces | Squeeze::Auto => {
                 crate::error::non_negative("plant.friction.friction", self.plant.friction.friction, "dimensionless")?;
                 positive("plant.friction.half_width", self.plant.friction.half_width, "m")?;
             }

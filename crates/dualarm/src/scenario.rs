@@ -166,15 +166,16 @@ pub struct ControllerSpec {
     pub rbf: RbfSpec,
     /// Internal force added to the desired contact forces, `F^d = E⁺F_z^d + N f_int`:
     /// "off" (the paper), a number (constant f_int, N, along the unit null-space
-    /// vector N of E), "auto" (the smallest f_int ≥ 0 that keeps both desired
-    /// forces inside their friction cones with `friction_margin`), or "auto-pad"
+    /// vector N of E), "auto-forces" (the smallest f_int ≥ 0 that keeps both desired
+    /// forces inside their friction cones with `friction_margin`), or "auto"
     /// (the same for the contact wrenches the controller's own model predicts,
     /// moments within the pads' capacity w f_i included). Only the
     /// controllers with an object model (paper, paper-no-nn) have F^d. ("off")
     #[serde(default)]
     pub squeeze: Squeeze,
-    /// m in [0, 1): `squeeze = "auto"` keeps `|λ_i^d| ≤ (1 − m) μ f_i^d`, μ the pads'
-    /// `plant.friction.friction`; dimensionless (0.2).
+    /// m in [0, 1): the automatic squeezes keep `|λ_i| ≤ (1 − m) μ f_i` (and, for
+    /// "auto", `|μ_i| ≤ (1 − m) w f_i`), μ and w the pads' `plant.friction.friction`
+    /// and `half_width`; dimensionless (0.2).
     #[serde(default = "default_friction_margin")]
     pub friction_margin: f64,
 }

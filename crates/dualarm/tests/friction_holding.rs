@@ -27,10 +27,10 @@ fn run(sc: &Scenario) -> (Vec<dualarm::record::Sample>, Option<String>) {
 
 #[test]
 fn auto_pad_squeeze_holds_the_reference_object() {
-    let sc = friction_scenario(Squeeze::AutoPad, 1e-4, 3.0);
+    let sc = friction_scenario(Squeeze::Auto, 1e-4, 3.0);
     let (samples, end) = run(&sc);
     let s = Summary::of(&samples);
-    println!("auto-pad: {s:?}, end {end:?}");
+    println!("auto: {s:?}, end {end:?}");
     assert!(end.is_none(), "{end:?}");
     assert_eq!(s.dropped_at, None);
     let margin = sc.controller.friction_margin;
@@ -43,7 +43,7 @@ fn auto_pad_squeeze_holds_the_reference_object() {
 #[test]
 fn without_a_moment_aware_squeeze_the_reference_object_is_dropped() {
     // the paper's F^d (no squeeze), and the cone-only `auto`: both drop the object within 0.1 s
-    for squeeze in [Squeeze::Off, Squeeze::Auto] {
+    for squeeze in [Squeeze::Off, Squeeze::AutoForces] {
         let (samples, end) = run(&friction_scenario(squeeze, 1e-4, 0.3));
         let s = Summary::of(&samples);
         println!("{squeeze:?}: dropped at {:?}, max slip {:?}, run end {end:?}", s.dropped_at, s.max_slip);
@@ -53,15 +53,15 @@ fn without_a_moment_aware_squeeze_the_reference_object_is_dropped() {
 
 #[test]
 fn pad_plant_approaches_the_rigid_grasp_as_the_pads_stiffen() {
-    // stiff pads with high friction, squeezed by auto-pad; the rigid plant under the same controller
+    // stiff pads with high friction, squeezed by auto; the rigid plant under the same controller
     let (dt, duration) = (2e-5, 0.3);
-    let mut rigid = friction_scenario(Squeeze::AutoPad, dt, duration);
+    let mut rigid = friction_scenario(Squeeze::Auto, dt, duration);
     rigid.plant.kind = PlantKind::Rigid;
     let (reference, end) = run(&rigid);
     assert!(end.is_none());
     let mut errors = Vec::new();
     for scale in [1.0, 4.0, 16.0] {
-        let mut sc = friction_scenario(Squeeze::AutoPad, dt, duration);
+        let mut sc = friction_scenario(Squeeze::Auto, dt, duration);
         let pad = &mut sc.plant.friction;
         pad.friction = 2.0;
         pad.stiffness *= scale;

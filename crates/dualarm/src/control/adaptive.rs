@@ -67,7 +67,7 @@ impl AdaptiveController {
     /// rigid-grasp model (its nominal masses) predicts under the torque `tau`
     /// at the measured state (MODEL.md section 3: `w_i = J_i⁻ᵀ (τ_i − H_i q̈_i − C_i q̇_i − G_i)`).
     pub fn predicted_wrenches(&self, kin: &GraspKinematics, tau: &Vector6<f64>) -> [ContactWrench; 2] {
-        // a stack copy of the model (no heap), only in auto-pad mode
+        // a stack copy of the model (no heap), only in auto mode
         let (_, w) = RigidGrasp::new(self.model.clone(), 0.0).forward_dynamics(kin, tau);
         [paper_wrench(0, kin.z.z, &w[0]), paper_wrench(1, kin.z.z, &w[1])]
     }
@@ -132,7 +132,7 @@ impl Controller for AdaptiveController {
             let n = grasp.internal_force();
             let base = tau + jbt * f_min;
             let predicted = match self.squeeze.mode {
-                Squeeze::AutoPad => self.predicted_wrenches(kin, &base),
+                Squeeze::Auto => self.predicted_wrenches(kin, &base),
                 _ => [ContactWrench::default(); 2],
             };
             let f_d = f_min + n * self.squeeze.internal_force(&f_min, &n, &predicted);

@@ -3,7 +3,7 @@
 //! null-space vector of E ([`crate::grasp::Grasp::internal_force`]), so the
 //! squeeze leaves the desired resultant F_z^d unchanged.
 //!
-//! `auto` takes, at every instant, the smallest `f_int ≥ 0` that puts both
+//! `auto-forces` takes, at every instant, the smallest `f_int ≥ 0` that puts both
 //! desired contact forces inside their friction cones with a margin m:
 //! `|λ_i^d| ≤ (1 − m) μ f_i^d`, i = 1, 2, from the controller's own F_z^d
 //! (its estimate σ̂₀, eq. 16) and the pads' μ — no force sensor. With
@@ -14,10 +14,10 @@
 //! cone, possible only for `|Y_1 − Y_2| ≥ c L`) cannot be met by squeezing and
 //! is left out.
 //!
-//! `auto-pad` (ours, beyond the brief's `auto`): a flat pad of half-width w
+//! `auto` (the one that holds the reference object): a flat pad of half-width w
 //! can carry a moment only up to `w f_i`, and the controller's torques ask for
 //! contact moments the paper's E does not see (its network's bias, the
-//! object counted twice by the "paper" f0, MODEL.md row 3). `auto-pad` takes
+//! object counted twice by the "paper" f0, MODEL.md row 3). `auto` takes
 //! the contact wrenches `(f_i, λ_i, μ_i)` that the controller's own
 //! rigid-grasp model predicts for its own torque (nominal masses, no sensor)
 //! and the smallest f_int ≥ 0 with, for both contacts,
@@ -32,7 +32,7 @@ use serde::de::{self, Visitor};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 /// What the controller adds along N. Written in a scenario as `"off"`,
-/// `"auto"`, `"auto-pad"`, or a number: the constant f_int in N (`squeeze = 20`).
+/// `"auto-forces"`, `"auto"`, or a number: the constant f_int in N (`squeeze = 20`).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum Squeeze {
     /// No internal force: the paper's minimum-norm `F^d = E⁺ F_z^d`.
@@ -41,21 +41,23 @@ pub enum Squeeze {
     /// A constant f_int, N, along the unit vector N (with Y_1 = Y_2 each pad's
     /// desired normal force rises by f_int/√2).
     Constant(f64),
-    /// The smallest f_int ≥ 0 that keeps both desired forces inside their
-    /// friction cones with the margin `controller.friction_margin`.
-    Auto,
     /// The smallest f_int ≥ 0 that keeps the contact wrenches the controller's
-    /// own rigid-grasp model predicts inside the friction cones and the pads'
-    /// moment capacity `w f_i`, with the margin (module docs).
-    AutoPad,
+    /// own rigid-grasp model predicts inside each pad's wrench cone — friction
+    /// `|λ_i| ≤ (1 − m) μ f_i` and moment `|μ_i| ≤ (1 − m) w f_i` — with the
+    /// margin m = `controller.friction_margin` (module docs).
+    Auto,
+    /// Forces only: the smallest f_int ≥ 0 that keeps the paper's desired
+    /// forces `E⁺ F_z^d` (which carry no moments) inside their friction cones
+    /// with the margin. Not enough to hold the reference object (docs/holding.md).
+    AutoForces,
 }
 
 impl Serialize for Squeeze {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         match self {
             Squeeze::Off => s.serialize_str("off"),
+            Squeeze::AutoForces => s.serialize_str("auto-forces"),
             Squeeze::Auto => s.serialize_str("auto"),
-            Squeeze::AutoPad => s.serialize_str("auto-pad"),
             Squeeze::Constant(f) => s.serialize_f64(*f),
         }
     }
@@ -71,8 +73,8 @@ impl Visitor<'_> for SqueezeVisitor {
     fn visit_str<E: de::Error>(self, v: &str) -> Result<Squeeze, E> {
         match v.trim() {
             "off" => Ok(Squeeze::Off),
+            "auto-forces" => Ok(Squeeze::AutoForces),
             "auto" => Ok(Squeeze::Auto),
-            "auto-pad" => Ok(Squeeze::AutoPad),
             other => other.parse::<f64>().map_err(|_| E::invalid_value(de::Unexpected::Str(v), &self)).and_then(|f| self.visit_f64(f)),
         }
     }
@@ -106,7 +108,7 @@ pub struct SqueezeLaw {
     pub friction: f64,
     /// m in [0, 1): auto keeps `|λ_i^d| ≤ (1 − m) μ f_i^d`.
     pub margin: f64,
-    /// w, the pads' half-width the controller assumes, m (auto-pad only).
+    /// w, the pads' half-width the controller assumes, m (`auto` only).
     pub half_width: f64,
 }
 
@@ -120,8 +122,8 @@ impl SqueezeLaw {
         match self.mode {
             Squeeze::Off => 0.0,
             Squeeze::Constant(f) => f,
-            Squeeze::Auto => auto_internal_force(f0, n, c),
-            Squeeze::AutoPad => {
+            Squeeze::AutoForces => auto_internal_force(f0, n, c),
+            Squeeze::Auto => {
                 let p = Vector4::new(predicted[0].f, predicted[0].lambda, predicted[1].f, predicted[1].lambda);
                 let mut f = auto_internal_force(&p, n, c);
                 let capacity = (1.0 - self.margin) * self.half_width;
@@ -182,8 +184,8 @@ mod tests {
         use serde::de::IntoDeserializer;
         let s = |v: &str| Squeeze::deserialize(IntoDeserializer::<Error>::into_deserializer(v) as StrDeserializer<Error>);
         assert_eq!(s("off").unwrap(), Squeeze::Off);
+        assert_eq!(s("auto-forces").unwrap(), Squeeze::AutoForces);
         assert_eq!(s("auto").unwrap(), Squeeze::Auto);
-        assert_eq!(s("auto-pad").unwrap(), Squeeze::AutoPad);
         assert_eq!(s("12.5").unwrap(), Squeeze::Constant(12.5));
         assert!(s("-1").unwrap_err().to_string().contains("internal force"));
         assert!(s("tight").is_err());
