@@ -220,6 +220,20 @@ pub struct Summary {
 }
 
 impl Summary {
+    /// How the run ended, in one word: `"dropped"` when the object left the
+    /// pads (whether or not the simulation went on to the end: after a drop
+    /// the controller chases a falling object and may end the run), else
+    /// `"failed"` when the run stopped on a numerical error, else `"ok"`.
+    pub fn status(&self, stopped_early: bool) -> &'static str {
+        if self.dropped_at.is_some() {
+            "dropped"
+        } else if stopped_early {
+            "failed"
+        } else {
+            "ok"
+        }
+    }
+
     /// Summarises the samples of a run.
     pub fn of(samples: &[Sample]) -> Self {
         let mut s = Summary { min_normal_force: [f64::INFINITY; 2], steps: samples.len(), ..Default::default() };

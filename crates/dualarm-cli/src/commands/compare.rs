@@ -143,9 +143,9 @@ pub fn execute(args: &CompareArgs) -> Result<u8, CliError> {
         let runs: Vec<(String, PathBuf)> = names.iter().map(|n| (n.clone(), dir.join(n))).collect();
         crate::report::command::after_compare(&dir, &runs)?;
     }
-    let failed = rows.iter().filter(|r| r.outcome.error.is_some()).count();
+    let failed = rows.iter().filter(|r| r.outcome.failed()).count();
     if failed > 0 {
-        for r in rows.iter().filter(|r| r.outcome.error.is_some()) {
+        for r in rows.iter().filter(|r| r.outcome.failed()) {
             eprintln!("run {} failed {}", r.folder, r.outcome.error.as_ref().map(|e| e.to_string()).unwrap_or_default());
         }
         return Ok(EXIT_RUN_FAILED);
@@ -198,7 +198,7 @@ fn write_comparison(dir: &Path, varies: &[Vary], rows: &[Row]) -> Result<(), Out
         for r in rows {
             let mut rec: Vec<String> = r.combo.iter().map(|(_, v)| v.clone()).collect();
             rec.push(r.folder.to_string());
-            rec.push(if r.outcome.error.is_none() { "ok" } else { "failed" }.into());
+            rec.push(r.outcome.status().into());
             rec.extend(figures(r.outcome).iter().map(|v| v.to_string()));
             rec.push(r.outcome.error.as_ref().map(|e| e.to_string()).unwrap_or_default());
             csv.write_record(&rec)?;
@@ -217,7 +217,7 @@ fn render(varies: &[Vary], rows: &[Row]) -> String {
         .iter()
         .map(|r| {
             let mut cells: Vec<String> = r.combo.iter().map(|(_, v)| v.clone()).collect();
-            cells.push(if r.outcome.error.is_none() { "ok" } else { "failed" }.into());
+            cells.push(r.outcome.status().into());
             cells.extend(figures(r.outcome)[..9].iter().map(|v| num(*v)));
             cells
         })

@@ -24,7 +24,8 @@ pub struct RunArgs {
     pub no_plots: bool,
 }
 
-/// Runs the scenario; exit code 0, or 1 when the run failed numerically.
+/// Runs the scenario; exit code 0 (also when the object was dropped: that is
+/// the physics' answer), or 1 when the run failed numerically.
 pub fn execute(args: &RunArgs) -> Result<u8, CliError> {
     let scenario = args.scenario.load()?;
     let (ex, _) = run::prepare(&scenario)?;
@@ -48,12 +49,18 @@ pub fn execute(args: &RunArgs) -> Result<u8, CliError> {
     if !args.no_plots {
         crate::report::command::after_run(&outcome.dir, outcome.error.is_some())?;
     }
-    Ok(if outcome.error.is_some() { EXIT_RUN_FAILED } else { 0 })
+    Ok(if outcome.failed() { EXIT_RUN_FAILED } else { 0 })
 }
 
 fn report(o: &RunOutcome) {
     println!("wrote {}: timeseries.csv ({} rows), summary.json, scenario.toml ({:.3} s of simulation)", o.dir.display(), o.summary.steps, o.wall_time_s);
-    if let Some(e) = &o.error {
+    if let Some(t) = o.summary.dropped_at {
+        let end = match &o.error {
+            Some(e) => format!("the simulation went on until {e} (the controller chasing a falling object)"),
+            None => "the simulation went on to the end".into(),
+        };
+        println!("the object was DROPPED at t = {t:.4} s; {end}; status \"dropped\" in summary.json");
+    } else if let Some(e) = &o.error {
         eprintln!(
             "run failed {e}; kept the {} rows before it (of {} planned) in timeseries.csv, status \"failed\" in summary.json",
             o.summary.steps, o.planned_steps

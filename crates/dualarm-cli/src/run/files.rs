@@ -117,7 +117,7 @@ struct SummaryJson {
 pub fn write_summary(dir: &Path, scenario: &Scenario, o: &RunOutcome) -> Result<(), OutputError> {
     let s = &o.summary;
     let doc = SummaryJson {
-        status: if o.error.is_none() { "ok" } else { "failed" },
+        status: s.status(o.error.is_some()),
         error: o.error.as_ref().map(|e| e.to_string()),
         failed_at: o.error.as_ref().map(|e| e.t),
         scenario: scenario.name.clone(),

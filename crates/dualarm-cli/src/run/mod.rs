@@ -34,6 +34,19 @@ pub struct RunOutcome {
     pub wall_time_s: f64,
 }
 
+impl RunOutcome {
+    /// "ok", "dropped" (the object left the pads) or "failed" ([`Summary::status`]).
+    pub fn status(&self) -> &'static str {
+        self.summary.status(self.error.is_some())
+    }
+
+    /// Whether the run stopped on a numerical error with the object still held:
+    /// the one outcome that is the program's failure, not the physics'.
+    pub fn failed(&self) -> bool {
+        self.status() == "failed"
+    }
+}
+
 /// Builds the scenario and checks its planned path: every configuration
 /// error is found here, before anything is written.
 pub fn prepare(scenario: &Scenario) -> Result<(Experiment, dualarm::reachability::PathCheck), ConfigError> {

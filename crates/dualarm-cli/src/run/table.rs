@@ -31,5 +31,22 @@ pub fn render(o: &RunOutcome) -> String {
     for (name, unit, v, paper) in rows {
         out.push_str(&format!("{name:<16} {unit:<4} {:>11}   {paper}\n", num(v)));
     }
+    // a plant with a friction law: how near the cones the contacts came, how far they slid
+    if s.max_friction_ratio.iter().any(|r| !r.is_nan()) {
+        let friction = [
+            ("max |l1|/(mu f1)", "1", s.max_friction_ratio[0]),
+            ("max |l2|/(mu f2)", "1", s.max_friction_ratio[1]),
+            ("max slip 1", "m", s.max_slip[0]),
+            ("max slip 2", "m", s.max_slip[1]),
+        ];
+        for (name, unit, v) in friction {
+            out.push_str(&format!("{name:<16} {unit:<4} {:>11}\n", num(v)));
+        }
+        let held = match s.dropped_at {
+            Some(t) => format!("dropped at {t:.4} s"),
+            None => "yes".into(),
+        };
+        out.push_str(&format!("{:<16} {:<4} {:>11}\n", "held", "", held));
+    }
     out
 }

@@ -108,10 +108,13 @@ fn run_row(text: &str, origin: &str, stem: Option<&str>, base_sets: &[String], i
             let mut rec = Recorder::with_capacity(ex.steps);
             let result = ex.run(&mut rec);
             let s = Summary::of(&rec.samples);
-            match result {
-                Ok(()) => (Some(s), "ok", String::new()),
-                Err(e) => (Some(s), "failed", e.to_string()),
-            }
+            let status = s.status(result.is_err());
+            let reason = match (result, s.dropped_at) {
+                (_, Some(t)) => format!("object dropped at t = {t} s"),
+                (Err(e), None) => e.to_string(),
+                (Ok(()), None) => String::new(),
+            };
+            (Some(s), status, reason)
         }
     };
     let nums: Vec<f64> = match &summary {
