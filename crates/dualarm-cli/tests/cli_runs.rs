@@ -225,3 +225,42 @@ fn help_documents_every_option() {
         assert!(top.stdout.contains(cmd));
     }
 }
+
+#[test]
+fn a_dropped_object_is_an_outcome_not_a_failure() {
+    // the paper's F^d has no squeeze: on finger pads the object falls within 7 ms
+    let dir = scratch("dropped");
+    let out = dualarm(&["run", "--set", "plant.kind=friction", "--set", "sim.dt=1e-4", "--set", "sim.duration=0.05", "--no-plots", "--out", s(&dir)]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert!(out.stdout.contains("DROPPED at t = "), "{}", out.stdout);
+    assert!(!out.stderr.contains("panicked"), "{}", out.stderr);
+    let sm = summary(&dir);
+    assert_eq!(sm["status"], "dropped");
+    let t = sm["dropped_at"].as_f64().expect("dropped_at is a time");
+    assert!(t > 0.0 && t < 0.05, "{t}");
+    let lines = csv_lines(&dir);
+    let held = lines[0].split(',').position(|c| c == "held").unwrap();
+    let last: Vec<&str> = lines[lines.len() - 1].split(',').collect();
+    assert_eq!(last[held], "0", "the last row records the drop");
+    // with the squeeze the same run holds the object
+    let dir = scratch("held");
+    let out = dualarm(&[
+        "run",
+        "--set",
+        "plant.kind=friction",
+        "--set",
+        "sim.dt=1e-4",
+        "--set",
+        "sim.duration=0.05",
+        "--set",
+        "controller.squeeze=auto",
+        "--no-plots",
+        "--out",
+        s(&dir),
+    ]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let sm = summary(&dir);
+    assert_eq!(sm["status"], "ok");
+    assert!(sm["dropped_at"].is_null());
+    assert_eq!(sm["steps"], 500);
+}
