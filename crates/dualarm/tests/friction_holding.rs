@@ -26,7 +26,7 @@ fn run(sc: &Scenario) -> (Vec<dualarm::record::Sample>, Option<String>) {
 }
 
 #[test]
-fn auto_pad_squeeze_holds_the_reference_object() {
+fn auto_squeeze_holds_the_reference_object() {
     let sc = friction_scenario(Squeeze::Auto, 1e-4, 3.0);
     let (samples, end) = run(&sc);
     let s = Summary::of(&samples);
