@@ -29,9 +29,26 @@ pub struct Grasp {
     pub offsets: [f64; 2],
     /// `α_i`, rad: 0 for arm 1 and π for arm 2 when the last links point into the object.
     pub tip_angles: [f64; 2],
+    /// Each `α_i` with its sine and cosine, computed once by [`Grasp::new`];
+    /// used only while `tip_angles[i]` still equals the α it was computed from.
+    tip_rotations: [(f64, SinCos); 2],
 }
 
 impl Grasp {
+    /// The grasp with half-width L/2, offsets `Y_i` and tip angles `α_i`.
+    pub fn new(half_width: f64, offsets: [f64; 2], tip_angles: [f64; 2]) -> Self {
+        Self { half_width, offsets, tip_angles, tip_rotations: tip_angles.map(|a| (a, SinCos::of(a))) }
+    }
+
+    /// sin and cos of the tip's absolute angle `φ_i = θ + α_i` from θ's, by the
+    /// addition formulas with α_i's sine and cosine computed once (eq. 1's tip orientation).
+    #[inline]
+    pub fn tip_angle_sc(&self, idx: usize, theta: SinCos) -> SinCos {
+        let (alpha, rot) = self.tip_rotations[idx];
+        let rot = if alpha == self.tip_angles[idx] { rot } else { SinCos::of(self.tip_angles[idx]) };
+        SinCos { sin: theta.sin * rot.cos + theta.cos * rot.sin, cos: theta.cos * rot.cos - theta.sin * rot.sin }
+    }
+
     /// Contact offset `r_i(θ)` from the object's centre, world frame, m (eq. 1).
     pub fn contact_offset(&self, idx: usize, theta: f64) -> Vector2<f64> {
         self.contact_offset_sc(idx, SinCos::of(theta))

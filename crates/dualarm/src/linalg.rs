@@ -52,6 +52,19 @@ pub fn inverse3(m: &Matrix3<f64>) -> Option<Matrix3<f64>> {
     ))
 }
 
+/// A rigorous lower bound on the smallest singular value of a 3×3 matrix,
+/// without roots or trigonometry: with σ_1 ≥ σ_2 ≥ σ_3, `|det M| = σ_1 σ_2 σ_3`
+/// and `σ_1 σ_2 ≤ (σ_1² + σ_2²)/2 ≤ ‖M‖_F²/2`, so `σ_3 ≥ 2 |det M| / ‖M‖_F²`.
+/// NaN when `M` has a NaN; 0 for the zero matrix.
+#[inline]
+pub fn smallest_singular_value_lower_bound(m: &Matrix3<f64>) -> f64 {
+    let f2 = m.norm_squared();
+    if f2 == 0.0 {
+        return 0.0;
+    }
+    2.0 * m.determinant().abs() / f2
+}
+
 /// Smallest singular value of a 3×3 matrix: the square root of the smallest
 /// eigenvalue of the symmetric `MᵀM`, by the trigonometric (Smith 1961)
 /// closed form. No iteration, no allocation.
@@ -93,6 +106,26 @@ mod tests {
             assert!((got - want).norm() < 1e-14 * want.norm(), "{got} vs {want}");
         }
         assert_eq!(inverse3(&Matrix3::new(1.0, 2.0, 3.0, 2.0, 4.0, 6.0, 1.0, 1.0, 1.0)), None);
+    }
+
+    #[test]
+    fn lower_bound_is_below_the_smallest_singular_value() {
+        let ms = [
+            Matrix3::new(1.0, 2.0, 3.0, 0.5, -1.0, 2.0, 1.0, 1.0, 1.0),
+            Matrix3::new(-0.3, 0.2, 0.1, 0.9, 0.4, -0.2, 1.0, 1.0, 1.0),
+            Matrix3::identity() * 2.0,
+            Matrix3::new(1.0, 2.0, 3.0, 2.0, 4.0, 6.0, 1.0, 1.0, 1.0),
+            Matrix3::new(-1.2, -0.5, -0.1, 0.3, 0.9, 0.6, 1.0, 1.0, 1.0),
+            Matrix3::zeros(),
+        ];
+        for m in ms {
+            let exact = m.singular_values().min();
+            let bound = smallest_singular_value_lower_bound(&m);
+            assert!(bound >= 0.0 && bound <= exact * (1.0 + 1e-12) + 1e-15, "{bound} vs {exact}");
+        }
+        // tight for a multiple of the identity (all σ equal): 2σ³ / 3σ² = 2σ/3
+        assert!((smallest_singular_value_lower_bound(&(Matrix3::identity() * 2.0)) - 4.0 / 3.0).abs() < 1e-15);
+        assert!(smallest_singular_value_lower_bound(&Matrix3::from_element(f64::NAN)).is_nan());
     }
 
     #[test]

@@ -55,7 +55,7 @@ impl DualArm {
         for (i, a) in tip_angles.iter().enumerate() {
             crate::error::finite(&format!("grasp.tip_angles[{i}]"), *a, "rad")?;
         }
-        let grasp = Grasp { half_width: 0.5 * object.width(), offsets, tip_angles };
+        let grasp = Grasp::new(0.5 * object.width(), offsets, tip_angles);
         Ok(Self { arms, object, grasp, elbows })
     }
 
@@ -83,10 +83,16 @@ impl DualArm {
     /// `cos q_1 = (w_x k_x + w_y k_y) / |w|²`, `sin q_1 = (w_y k_x − w_x k_y) / |w|²`;
     /// `φ_2 = q_1 + q_2` by the addition formulas; `φ_3 = φ` from the tip's own `sin_cos`.
     pub fn inverse_kinematics_angles(&self, idx: usize, tip: &Vector3<f64>) -> Result<LinkAngles<3>, PoseError> {
+        self.inverse_kinematics_angles_sc(idx, tip, SinCos::of(tip.z))
+    }
+
+    /// [`DualArm::inverse_kinematics_angles`] with the tip angle's sine and cosine given.
+    #[inline]
+    fn inverse_kinematics_angles_sc(&self, idx: usize, tip: &Vector3<f64>, tip_angle: SinCos) -> Result<LinkAngles<3>, PoseError> {
         let arm = &self.arms[idx];
         let l = arm.links();
         let (l1, l2, l3) = (l[0].length, l[1].length, l[2].length);
-        let (s, c) = tip.z.sin_cos();
+        let (s, c) = (tip_angle.sin, tip_angle.cos);
         let wx = tip.x - l3 * c - arm.base().x;
         let wy = tip.y - l3 * s - arm.base().y;
         let d2 = wx * wx + wy * wy;
@@ -116,10 +122,15 @@ impl DualArm {
     }
 
     /// [`DualArm::joint_angles`] with the link angles' cosines and sines, for
-    /// the object pose `z` whose θ has sine and cosine `theta`.
+    /// the object pose `z` whose θ has sine and cosine `theta` (the tips'
+    /// `φ_i = θ + α_i` by [`Grasp::tip_angle_sc`], no further `sin_cos`).
     #[inline]
     pub fn link_angles(&self, z: &Vector3<f64>, theta: SinCos) -> Result<[LinkAngles<3>; 2], PoseError> {
-        Ok([self.inverse_kinematics_angles(0, &self.grasp.tip_pose_sc(0, z, theta))?, self.inverse_kinematics_angles(1, &self.grasp.tip_pose_sc(1, z, theta))?])
+        let g = &self.grasp;
+        Ok([
+            self.inverse_kinematics_angles_sc(0, &g.tip_pose_sc(0, z, theta), g.tip_angle_sc(0, theta))?,
+            self.inverse_kinematics_angles_sc(1, &g.tip_pose_sc(1, z, theta), g.tip_angle_sc(1, theta))?,
+        ])
     }
 }
 
@@ -146,8 +157,6 @@ pub struct GraspKinematics {
     pub a: [Matrix3<f64>; 2],
     /// `Ȧ_i`.
     pub a_dot: [Matrix3<f64>; 2],
-    /// Smallest singular value of each J_i.
-    pub sigma_min: [f64; 2],
     /// sin θ and cos θ of the object angle, shared by the grasp maps.
     pub theta: SinCos,
     /// Each arm's q with its link angles' cosines and sines, shared by `H_i`, `C_i`, `G_i`.
@@ -157,7 +166,9 @@ pub struct GraspKinematics {
 impl GraspKinematics {
     /// Computes the grasp kinematics at `(z, ż)` with joint angles `q`
     /// (from [`DualArm::joint_angles`], or measured). Fails when a J_i has
-    /// `σ_min < sigma_threshold`.
+    /// `σ_min < sigma_threshold` (decided by the rigorous lower bound
+    /// [`crate::linalg::smallest_singular_value_lower_bound`] where it clears the
+    /// threshold, by the exact value elsewhere).
     pub fn new(model: &DualArm, z: &Vector3<f64>, zd: &Vector3<f64>, q: [Vector3<f64>; 2], sigma_threshold: f64) -> Result<Self, PoseError> {
         Self::from_angles(model, z, zd, q.map(|q| LinkAngles::new(&q)), SinCos::of(z.z), sigma_threshold)
     }
@@ -182,18 +193,23 @@ impl GraspKinematics {
             j_inv: [Matrix3::zeros(); 2],
             a: [Matrix3::zeros(); 2],
             a_dot: [Matrix3::zeros(); 2],
-            sigma_min: [0.0; 2],
             theta,
             angles,
         };
         for i in 0..2 {
             let arm = &model.arms[i];
             let j = arm.jacobian_at(&angles[i]);
-            let sigma = crate::linalg::smallest_singular_value(&j);
-            if sigma.is_nan() || sigma < sigma_threshold {
-                return Err(PoseError::Singular { arm: ArmId::from_index(i), sigma_min: sigma, threshold: sigma_threshold });
+            // the cheap bound decides almost every state; the exact σ_min only near the threshold
+            let bound = crate::linalg::smallest_singular_value_lower_bound(&j);
+            if bound < sigma_threshold || bound.is_nan() {
+                let sigma = crate::linalg::smallest_singular_value(&j);
+                if sigma.is_nan() || sigma < sigma_threshold {
+                    return Err(PoseError::Singular { arm: ArmId::from_index(i), sigma_min: sigma, threshold: sigma_threshold });
+                }
             }
-            let j_inv = crate::linalg::inverse3(&j).ok_or(PoseError::Singular { arm: ArmId::from_index(i), sigma_min: sigma, threshold: sigma_threshold })?;
+            let singular =
+                || PoseError::Singular { arm: ArmId::from_index(i), sigma_min: crate::linalg::smallest_singular_value(&j), threshold: sigma_threshold };
+            let j_inv = crate::linalg::inverse3(&j).ok_or_else(singular)?;
             let g = model.grasp.contact_map_sc(i, theta);
             let a = j_inv * g;
             let qd = a * zd;
@@ -204,14 +220,46 @@ impl GraspKinematics {
             out.a[i] = a;
             out.qd[i] = qd;
             out.a_dot[i] = j_inv * (gd - jd * a);
-            out.sigma_min[i] = sigma;
         }
         Ok(out)
+    }
+
+    /// The smallest singular value σ_min(J_i) of each arm's tip Jacobian,
+    /// exact (closed form): computed on demand, for the record, since the
+    /// singularity check itself needs only a lower bound.
+    pub fn sigma_min(&self) -> [f64; 2] {
+        self.j.map(|j| crate::linalg::smallest_singular_value(&j))
     }
 
     /// Joint angles of both arms as one 6-vector (q1..q6).
     pub fn q6(&self) -> nalgebra::Vector6<f64> {
         let [a, b] = self.q;
         nalgebra::Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn singularity_check_and_recorded_sigma_are_exact() {
+        let ex = crate::Scenario::default().build().unwrap();
+        let z = Vector3::new(ex.x0[0], ex.x0[1], ex.x0[2]);
+        let zd = Vector3::new(0.1, -0.05, 0.2);
+        let q = ex.model.joint_angles(&z).unwrap();
+        let kin = GraspKinematics::new(&ex.model, &z, &zd, q, 0.0).unwrap();
+        let sigma = kin.sigma_min();
+        for i in 0..2 {
+            assert_eq!(sigma[i], crate::linalg::smallest_singular_value(&kin.j[i]));
+            assert!((sigma[i] - kin.j[i].singular_values().min()).abs() < 1e-9);
+        }
+        // thresholds just below and just above the exact σ_min of the nearer arm (between bound and σ_min)
+        let s = sigma[0].min(sigma[1]);
+        assert!(GraspKinematics::new(&ex.model, &z, &zd, q, s * (1.0 - 1e-9)).is_ok());
+        match GraspKinematics::new(&ex.model, &z, &zd, q, s * (1.0 + 1e-9)) {
+            Err(PoseError::Singular { sigma_min, .. }) => assert!(sigma.contains(&sigma_min) && sigma_min < s * (1.0 + 1e-9), "{sigma_min} vs {sigma:?}"),
+            other => panic!("expected a singular pose, got {other:?}"),
+        }
     }
 }

@@ -86,6 +86,7 @@ impl Sample {
         let p = &o.plant;
         let w = &p.wrench;
         let e = r.z - k.z;
+        let sigma_min = k.sigma_min();
         // |λ|/f: the friction coefficient the contact needs (∞ when it pulls or is free)
         let traction = |i: usize| if w[i].f > 0.0 { w[i].lambda.abs() / w[i].f } else { f64::INFINITY };
         Sample([
@@ -139,8 +140,8 @@ impl Sample {
             c.w_hat_norm,
             c.sigma0_hat.x,
             c.sigma0_hat.y,
-            k.sigma_min[0],
-            k.sigma_min[1],
+            sigma_min[0],
+            sigma_min[1],
             e.x,
             e.y,
             e.z,
