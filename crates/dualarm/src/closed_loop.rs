@@ -79,7 +79,7 @@ impl<P: Plant, C: Controller> System for ClosedLoop<P, C> {
         self.last_valid = false;
         let out = &mut self.last;
         out.t = t;
-        out.kin = self.plant.measure(t, xp)?;
+        self.plant.measure_into(t, xp, &mut out.kin)?;
         out.reference = self.trajectory.at(t);
         out.control = self.controller.control(t, &out.kin, &out.reference, xc, dxc);
         out.plant = PlantOutputs::default();

@@ -47,6 +47,12 @@ impl Plant for AnyPlant {
             AnyPlant::Friction(p) => p.measure(t, x),
         }
     }
+    fn measure_into(&self, t: f64, x: &[f64], kin: &mut GraspKinematics) -> Result<(), SimError> {
+        match self {
+            AnyPlant::Rigid(p) => p.measure_into(t, x, kin),
+            AnyPlant::Friction(p) => p.measure_into(t, x, kin),
+        }
+    }
     fn derivative(&self, t: f64, x: &[f64], kin: &GraspKinematics, tau: &Vector6<f64>, dxdt: &mut [f64], out: &mut PlantOutputs) -> Result<(), SimError> {
         match self {
             AnyPlant::Rigid(p) => p.derivative(t, x, kin, tau, dxdt, out),

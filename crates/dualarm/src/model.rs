@@ -184,18 +184,30 @@ impl GraspKinematics {
         theta: SinCos,
         sigma_threshold: f64,
     ) -> Result<Self, PoseError> {
-        let mut out = GraspKinematics {
-            z: *z,
-            zd: *zd,
-            q: [angles[0].q, angles[1].q],
-            qd: [Vector3::zeros(); 2],
-            j: [Matrix3::zeros(); 2],
-            j_inv: [Matrix3::zeros(); 2],
-            a: [Matrix3::zeros(); 2],
-            a_dot: [Matrix3::zeros(); 2],
-            theta,
-            angles,
-        };
+        let mut out = Self::default();
+        out.set_from_angles(model, z, zd, &angles, theta, sigma_threshold)?;
+        Ok(out)
+    }
+
+    /// [`GraspKinematics::from_angles`] written in place (the hot path: no
+    /// copy of this ~1 kB record per evaluation). On an error `self` holds a
+    /// partial, meaningless state.
+    #[inline]
+    pub fn set_from_angles(
+        &mut self,
+        model: &DualArm,
+        z: &Vector3<f64>,
+        zd: &Vector3<f64>,
+        angles: &[LinkAngles<3>; 2],
+        theta: SinCos,
+        sigma_threshold: f64,
+    ) -> Result<(), PoseError> {
+        let out = self;
+        out.z = *z;
+        out.zd = *zd;
+        out.q = [angles[0].q, angles[1].q];
+        out.theta = theta;
+        out.angles = *angles;
         for i in 0..2 {
             let arm = &model.arms[i];
             let j = arm.jacobian_at(&angles[i]);
@@ -221,7 +233,7 @@ impl GraspKinematics {
             out.qd[i] = qd;
             out.a_dot[i] = j_inv * (gd - jd * a);
         }
-        Ok(out)
+        Ok(())
     }
 
     /// The smallest singular value σ_min(J_i) of each arm's tip Jacobian,

@@ -75,6 +75,12 @@ pub trait Plant {
     /// What a controller measures at state `x` (joint encoders and the object pose),
     /// as the rigid-grasp kinematics built from them.
     fn measure(&self, t: f64, x: &[f64]) -> Result<GraspKinematics, SimError>;
+    /// [`Plant::measure`] written into `kin`, which a plant may fill in place
+    /// (no copy of the ~1 kB record); on an error `kin` is meaningless.
+    fn measure_into(&self, t: f64, x: &[f64], kin: &mut GraspKinematics) -> Result<(), SimError> {
+        *kin = self.measure(t, x)?;
+        Ok(())
+    }
     /// `dx/dt` at state `x` under torques `tau`, given this state's measurement `kin`.
     fn derivative(&self, t: f64, x: &[f64], kin: &GraspKinematics, tau: &Vector6<f64>, dxdt: &mut [f64], out: &mut PlantOutputs) -> Result<(), SimError>;
     /// Total mechanical energy (arms and object, kinetic plus potential), J.

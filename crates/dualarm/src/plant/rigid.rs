@@ -56,12 +56,20 @@ impl RigidGrasp {
     /// The grasp kinematics at `(z, ż)`.
     #[inline]
     pub fn kinematics(&self, z: &Vector3<f64>, zd: &Vector3<f64>) -> Result<GraspKinematics, PoseError> {
+        let mut kin = GraspKinematics::default();
+        self.kinematics_into(z, zd, &mut kin)?;
+        Ok(kin)
+    }
+
+    /// [`RigidGrasp::kinematics`] written into `kin` (on an error `kin` is meaningless).
+    #[inline]
+    pub fn kinematics_into(&self, z: &Vector3<f64>, zd: &Vector3<f64>, kin: &mut GraspKinematics) -> Result<(), PoseError> {
         if !(z.iter().chain(zd.iter()).all(|v| v.is_finite())) {
             return Err(PoseError::NonFinite { what: "object state" });
         }
         let theta = SinCos::of(z.z);
         let angles = self.model.link_angles(z, theta)?;
-        GraspKinematics::from_angles(&self.model, z, zd, angles, theta, self.sigma_threshold)
+        kin.set_from_angles(&self.model, z, zd, &angles, theta, self.sigma_threshold)
     }
 
     /// Forward dynamics at the kinematic state `kin` under `tau`: returns z̈ and
@@ -109,6 +117,12 @@ impl Plant for RigidGrasp {
         let z = Vector3::new(x[0], x[1], x[2]);
         let zd = Vector3::new(x[3], x[4], x[5]);
         self.kinematics(&z, &zd).map_err(|cause| SimError { t, cause })
+    }
+
+    fn measure_into(&self, t: f64, x: &[f64], kin: &mut GraspKinematics) -> Result<(), SimError> {
+        let z = Vector3::new(x[0], x[1], x[2]);
+        let zd = Vector3::new(x[3], x[4], x[5]);
+        self.kinematics_into(&z, &zd, kin).map_err(|cause| SimError { t, cause })
     }
 
     fn derivative(&self, t: f64, _x: &[f64], kin: &GraspKinematics, tau: &Vector6<f64>, dxdt: &mut [f64], out: &mut PlantOutputs) -> Result<(), SimError> {
