@@ -100,6 +100,13 @@ impl Controller for AnyController {
             AnyController::Passive(c) => c.control(t, kin, r, state, dstate),
         }
     }
+    fn weight_norm(&self, state: &[f64]) -> f64 {
+        match self {
+            AnyController::Adaptive(c) => c.weight_norm(state),
+            AnyController::ComputedTorque(c) => c.weight_norm(state),
+            AnyController::Passive(c) => c.weight_norm(state),
+        }
+    }
 }
 
 /// The closed loop a scenario describes.

@@ -78,8 +78,9 @@ pub const COLUMNS: [&str; 64] = [
 pub struct Sample(pub [f64; COLUMNS.len()]);
 
 impl Sample {
-    /// The sample of one evaluation's outputs.
-    pub fn from_outputs(o: &StepOutputs) -> Self {
+    /// The sample of one evaluation's outputs;
+    /// `w_hat_norm` is ‖Ŵ‖ at the same state ([`crate::control::Controller::weight_norm`]).
+    pub fn from_outputs(o: &StepOutputs, w_hat_norm: f64) -> Self {
         let k = &o.kin;
         let r = &o.reference;
         let c = &o.control;
@@ -137,7 +138,7 @@ impl Sample {
             c.f_d[1],
             c.f_d[2],
             c.f_d[3],
-            c.w_hat_norm,
+            w_hat_norm,
             c.sigma0_hat.x,
             c.sigma0_hat.y,
             sigma_min[0],
@@ -189,9 +190,10 @@ where
     P: crate::plant::Plant,
     C: crate::control::Controller,
 {
-    fn observe(&mut self, _t: f64, _x: &[f64], system: &ClosedLoop<P, C>) {
+    fn observe(&mut self, _t: f64, x: &[f64], system: &ClosedLoop<P, C>) {
         if let Some(o) = system.outputs() {
-            self.samples.push(Sample::from_outputs(o));
+            let w_hat_norm = system.controller.weight_norm(&x[system.plant_dim()..]);
+            self.samples.push(Sample::from_outputs(o, w_hat_norm));
         }
     }
 }

@@ -83,6 +83,10 @@ impl AdaptiveController {
 }
 
 impl Controller for AdaptiveController {
+    fn weight_norm(&self, state: &[f64]) -> f64 {
+        RbfNetwork::weight_norm(&state[..self.weight_count()])
+    }
+
     fn state_dim(&self) -> usize {
         self.weight_count() + if self.object_model { 2 } else { 0 }
     }
@@ -119,7 +123,6 @@ impl Controller for AdaptiveController {
             let w_hat = &state[..nw];
             tau += n.net.output(w_hat, &self.h);
             n.net.weight_rate(&self.h, &xi, &mut dstate[..nw]);
-            out.w_hat_norm = RbfNetwork::weight_norm(w_hat);
         }
         if self.object_model {
             let sigma_hat = Vector2::new(state[nw], state[nw + 1]);

@@ -29,8 +29,6 @@ pub struct ControlOutputs {
     pub fz_d: Vector3<f64>,
     /// Desired contact forces F^d = (f1, λ1, f2, λ2) (eq. 18); zero when none.
     pub f_d: Vector4<f64>,
-    /// Frobenius norm of Ŵ; zero without a network.
-    pub w_hat_norm: f64,
     /// σ̂₀ = (M̂, Ĵ); the nominal values when the controller does not adapt them.
     pub sigma0_hat: Vector2<f64>,
 }
@@ -45,6 +43,13 @@ pub trait Controller {
     /// τ at time `t` for the measured kinematic state `kin`, the reference `r`
     /// and the controller state `state`; writes the state's rate into `dstate`.
     fn control(&mut self, t: f64, kin: &GraspKinematics, r: &Reference, state: &[f64], dstate: &mut [f64]) -> ControlOutputs;
+
+    /// ‖Ŵ‖ (Frobenius) of the network weights held in `state`, 0 without a
+    /// network. A diagnostic for the records, computed only where a sample is
+    /// kept: the control law does not need it.
+    fn weight_norm(&self, _state: &[f64]) -> f64 {
+        0.0
+    }
 }
 
 /// The controller gains of eqs. (11), (14), (16)–(17), all diagonal.
