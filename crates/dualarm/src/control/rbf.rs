@@ -76,7 +76,7 @@ impl RbfNetwork {
     }
 
     /// `h(x)` (eq. 20) into `h[..m]`, by the recurrence along the diagonal.
-    /// The recurrence runs in [`LANES`] interleaved chains (`h_{j+L} = h_j P_j`,
+    /// The recurrence runs in `LANES` interleaved chains (`h_{j+L} = h_j P_j`,
     /// `P_j = ρ_j^L ρ_step^{L(L−1)/2}`, `P_{j+L} = P_j ρ_step^{L²}`), which keeps
     /// the multiplications independent and the rounding chains short.
     pub fn activations(&self, x: &Vector6<f64>, h: &mut [f64]) {
