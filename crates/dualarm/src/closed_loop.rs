@@ -82,6 +82,13 @@ impl<P: Plant, C: Controller> System for ClosedLoop<P, C> {
         self.plant.measure_into(t, xp, &mut out.kin)?;
         out.reference = self.trajectory.at(t);
         out.control = self.controller.control(t, &out.kin, &out.reference, xc, dxc);
+        if !self.plant.holds(xp) {
+            // The object has left the pads: the controller, which sees the object's
+            // pose, lets go (τ = 0) and stops adapting, and the run goes on with the
+            // arms limp and the object falling. Its outputs stay in the record.
+            out.control.tau = nalgebra::Vector6::zeros();
+            dxc.fill(0.0);
+        }
         out.plant = PlantOutputs::default();
         self.plant.derivative(t, xp, &out.kin, &out.control.tau, dxp, &mut out.plant)?;
         self.last_valid = true;

@@ -59,6 +59,12 @@ impl Plant for AnyPlant {
             AnyPlant::Friction(p) => p.derivative(t, x, kin, tau, dxdt, out),
         }
     }
+    fn holds(&self, x: &[f64]) -> bool {
+        match self {
+            AnyPlant::Rigid(p) => p.holds(x),
+            AnyPlant::Friction(p) => p.holds(x),
+        }
+    }
     fn energy(&self, x: &[f64]) -> Result<f64, SimError> {
         match self {
             AnyPlant::Rigid(p) => p.energy(x),

@@ -81,3 +81,34 @@ fn pad_plant_approaches_the_rigid_grasp_as_the_pads_stiffen() {
     assert!(errors[1] < errors[0] && errors[2] < errors[1], "{errors:?}");
     assert!(errors[2] < 0.3 * errors[0], "{errors:?}");
 }
+
+/// After a drop the run goes on to its end: the controller lets go (τ = 0),
+/// the object falls freely, and with no torque the mechanical energy of arms,
+/// object and pads cannot grow (pad and bristle damping only take it away).
+#[test]
+fn after_a_drop_the_run_goes_on_and_the_object_falls_freely() {
+    use dualarm::experiment::Loop;
+    use dualarm::plant::Plant;
+    let sc = friction_scenario(Squeeze::Off, 1e-4, 0.6);
+    let mut ex = sc.build().unwrap();
+    let mut log: Vec<(f64, f64, bool, f64, f64)> = Vec::new();
+    let mut obs = |t: f64, x: &[f64], s: &Loop| {
+        let np = s.plant_dim();
+        let o = s.outputs().unwrap();
+        log.push((t, s.plant.energy(&x[..np]).unwrap(), s.plant.holds(&x[..np]), o.kin.z.y, o.control.tau.norm()));
+    };
+    let mut x = ex.x0.clone();
+    dualarm::sim::simulate(&mut ex.system, &mut x, 0.0, ex.dt, ex.steps, &mut obs).expect("the run reaches its end");
+    assert_eq!(log.len(), ex.steps);
+    let drop = log.iter().position(|r| !r.2).expect("the paper's F^d drops the object");
+    assert!(log[drop..].iter().all(|r| !r.2), "a drop is final");
+    assert!(log[drop..].iter().all(|r| r.4 == 0.0), "the controller lets go");
+    let e_drop = log[drop].1;
+    let e_max = log[drop..].iter().map(|r| r.1).fold(f64::MIN, f64::max);
+    println!("dropped at {:.4} s; energy {e_drop:.6} J then at most {e_max:.6} J; y from {:.4} to {:.4} m", log[drop].0, log[drop].3, log[log.len() - 1].3);
+    assert!(e_max <= e_drop * (1.0 + 1e-6), "energy grew after the drop: {e_drop} -> {e_max}");
+    // free fall from the drop: y falls by at least ½ g t² less what its upward speed at the drop bought it
+    let (t0, y0) = (log[drop].0, log[drop].3);
+    let (t1, y1) = (log[log.len() - 1].0, log[log.len() - 1].3);
+    assert!(y1 < y0 - 0.4 * 9.8 * (t1 - t0).powi(2), "the object must fall: {y0} -> {y1}");
+}

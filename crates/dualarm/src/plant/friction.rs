@@ -15,8 +15,13 @@
 //! Dynamics (MODEL.md section 2): `H_i q̈_i + C_i q̇_i + G_i = τ_i − Σ_j J_cijᵀ F_ij`,
 //! `H_z z̈ + g_z = Σ_ij (F_ij, (c_ij − o) × F_ij)`.
 //!
-//! State (22): `q_1, q_2, z` (9), their rates (9), then the bristle deflections
-//! `e` of the four points (pad 1's ends −w, +w, then pad 2's), m.
+//! State (23): `q_1, q_2, z` (9), their rates (9), the bristle deflections
+//! `e` of the four points (pad 1's ends −w, +w, then pad 2's), m, and the time
+//! since the object was released, s (0 while it is held; its rate is 1 from
+//! the instant no pad touches it or a pad has slid off its face). Once released
+//! the pads no longer act on the object: this contact law describes a pad on
+//! its own face, not a falling object striking the arms anywhere, so a drop is
+//! final. Being part of the state, the release keeps the plant a plain ODE.
 //!
 //! What a controller measures ([`Plant::measure`]): the joint encoders q_i and
 //! the object's pose and velocity (z, ż), turned into the rigid-grasp
@@ -33,11 +38,13 @@ use crate::grasp::side_sign;
 use crate::model::{DualArm, GraspKinematics};
 
 /// Length of the plant's state.
-pub const STATE_DIM: usize = 22;
+pub const STATE_DIM: usize = 23;
 /// Offset of the rates in the state.
 const RATES: usize = 9;
 /// Offset of the bristle deflections in the state.
 const BRISTLES: usize = 18;
+/// Offset of the time since the release.
+const RELEASED: usize = 22;
 /// σ_j of the two ends of a pad.
 const ENDS: [f64; 2] = [-1.0, 1.0];
 
@@ -124,6 +131,7 @@ impl FrictionPlant {
         let half_l = self.model.grasp.half_width;
         let half_h = 0.5 * self.model.object.height();
         let w = self.pad.half_width;
+        let released = x[RELEASED] > 0.0;
         let mut out = [[ContactPoint {
             position: Vector2::zeros(),
             penetration: 0.0,
@@ -157,7 +165,7 @@ impl FrictionPlant {
                 let v_pad = jc * qd;
                 let v_obj = Vector2::new(zd.x - zd.z * r.y, zd.y + zd.z * r.x);
                 let v_rel = v_pad - v_obj;
-                let in_contact = on_face && penetration > 0.0 && penetration < half_l;
+                let in_contact = !released && on_face && penetration > 0.0 && penetration < half_l;
                 let normal = if in_contact { self.pad.normal_force(penetration, -side * v_rel.dot(&u)) } else { 0.0 };
                 let tan = self.pad.tangential(v.bristle(i, k), v_rel.dot(&n), normal);
                 out[i][k] = ContactPoint {
@@ -318,7 +326,20 @@ impl Plant for FrictionPlant {
             return Err(SimError { t, cause: PoseError::NonFinite { what: "plant state" } });
         }
         let v = View(x);
-        GraspKinematics::new(&self.model, &v.z(), &v.zd(), [v.q(0), v.q(1)], self.sigma_threshold).map_err(|cause| SimError { t, cause })
+        // Once the object is lost the controller lets go (closed_loop), and the
+        // limp arms may pass near a singular pose: that no longer ends the run.
+        let threshold = if self.holds(x) { self.sigma_threshold } else { 0.0 };
+        GraspKinematics::new(&self.model, &v.z(), &v.zd(), [v.q(0), v.q(1)], threshold).map_err(|cause| SimError { t, cause })
+    }
+
+    fn holds(&self, x: &[f64]) -> bool {
+        let v = View(x);
+        let z = v.z();
+        let contacts = self.contacts(x);
+        let touching = contacts.iter().flatten().any(|c| c.normal > 0.0);
+        let half_h = 0.5 * self.model.object.height();
+        let on_face = (0..2).all(|i| (self.slip(i, &self.model.arms[i].tip_pose(&v.q(i)), &z) + self.model.grasp.offsets[i]).abs() <= half_h);
+        touching && on_face
     }
 
     fn derivative(&self, t: f64, x: &[f64], _kin: &GraspKinematics, tau: &Vector6<f64>, dxdt: &mut [f64], out: &mut PlantOutputs) -> Result<(), SimError> {
@@ -369,6 +390,7 @@ impl Plant for FrictionPlant {
         out.resultant = resultant;
         out.friction_coefficient = [self.pad.friction; 2];
         out.held = on_face && touching;
+        dxdt[RELEASED] = if out.held { 0.0 } else { 1.0 };
         Ok(())
     }
 
@@ -381,10 +403,11 @@ impl Plant for FrictionPlant {
             e += arm.kinetic_energy(&v.q(i), &v.qd(i)) + arm.potential_energy(&v.q(i));
         }
         let contacts = self.contacts(x);
+        let released = x[RELEASED] > 0.0;
         for i in 0..2 {
             for k in 0..2 {
                 let p = &contacts[i][k];
-                let delta = if p.on_face && p.penetration < self.model.grasp.half_width { p.penetration } else { 0.0 };
+                let delta = if !released && p.on_face && p.penetration < self.model.grasp.half_width { p.penetration.max(0.0) } else { 0.0 };
                 e += self.pad.energy(delta, v.bristle(i, k));
             }
         }

@@ -85,4 +85,10 @@ pub trait Plant {
     fn derivative(&self, t: f64, x: &[f64], kin: &GraspKinematics, tau: &Vector6<f64>, dxdt: &mut [f64], out: &mut PlantOutputs) -> Result<(), SimError>;
     /// Total mechanical energy (arms and object, kinetic plus potential), J.
     fn energy(&self, x: &[f64]) -> Result<f64, SimError>;
+    /// Whether the object is held at state `x`: some pad touches it and both
+    /// pads are on their faces. Always true on the rigid grasp. A function of
+    /// the state alone, so the closed loop stays a plain ODE.
+    fn holds(&self, _x: &[f64]) -> bool {
+        true
+    }
 }
