@@ -76,18 +76,25 @@ impl ReportError {
 /// Name of the page in a run or compare folder.
 pub const REPORT_FILE: &str = "report.html";
 
-/// Writes the figures and `report.html` of the run folder `dir`.
-pub fn write_run_report(dir: &Path) -> Result<ReportFiles, ReportError> {
-    let run = RunData::load(dir)?;
-    let figs = figures::run_figures(&run);
+/// Renders every figure into `dir`: the PNG and SVG paths written, and the
+/// rendered figures for the page.
+fn render_all(figs: &[plot::Figure], dir: &Path) -> Result<(Vec<PathBuf>, Vec<plot::Rendered>), ReportError> {
     let mut files = Vec::with_capacity(2 * figs.len());
     let mut rendered = Vec::with_capacity(figs.len());
-    for fig in &figs {
+    for fig in figs {
         let r = plot::render(fig, dir)?;
         files.push(r.png.clone());
         files.push(r.svg_path.clone());
         rendered.push(r);
     }
+    Ok((files, rendered))
+}
+
+/// Writes the figures and `report.html` of the run folder `dir`.
+pub fn write_run_report(dir: &Path) -> Result<ReportFiles, ReportError> {
+    let run = RunData::load(dir)?;
+    let figs = figures::run_figures(&run);
+    let (files, rendered) = render_all(&figs, dir)?;
     let page = html::run_page(&run, &figs, &rendered);
     let html = dir.join(REPORT_FILE);
     write_atomic(&html, page.as_bytes())?;
@@ -106,14 +113,7 @@ pub fn write_compare_report(dir: &Path, runs: &[(String, PathBuf)]) -> Result<Re
         loaded.push((label.clone(), RunData::load(path)?));
     }
     let figs = figures::compare_figures(&loaded);
-    let mut files = Vec::with_capacity(2 * figs.len());
-    let mut rendered = Vec::with_capacity(figs.len());
-    for fig in &figs {
-        let r = plot::render(fig, dir)?;
-        files.push(r.png.clone());
-        files.push(r.svg_path.clone());
-        rendered.push(r);
-    }
+    let (files, rendered) = render_all(&figs, dir)?;
     let page = html::compare_page(dir, &loaded, runs, &figs, &rendered);
     let html = dir.join(REPORT_FILE);
     write_atomic(&html, page.as_bytes())?;
