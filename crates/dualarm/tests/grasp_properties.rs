@@ -46,7 +46,10 @@ proptest! {
         let model = Scenario::default().dual_arm().unwrap();
         let zdd = Vector3::from(zdd);
         let Ok(q) = model.joint_angles(&z) else { return Ok(()) };
-        let Ok(kin) = GraspKinematics::new(&model, &z, &zd, q, 1e-2) else { return Ok(()) };
+        // away from singular poses: near a folded elbow (q_2 → ±π) q(t)'s third
+        // derivative grows like 1/sin³ q_2 and the central differences below lose
+        // their accuracy, while A stays exact (found by CI at σ_min ≈ 0.03)
+        let Ok(kin) = GraspKinematics::new(&model, &z, &zd, q, 0.1) else { return Ok(()) };
         // along z(t) = z + ż t + ½ z̈ t², q(t) by inverse kinematics
         let h = 1e-5;
         let at = |t: f64| model.joint_angles(&(z + zd * t + 0.5 * zdd * t * t)).unwrap();
