@@ -71,6 +71,11 @@ def cone(r):
     return max(float(r["max_cone_ratio1"]), float(r["max_cone_ratio2"]))
 
 
+def ratio(v):
+    """A cone ratio as the doc's tables print it (∞: a pad carried no load at some sample)."""
+    return "∞" if v == float("inf") else f"{v:.2f}"
+
+
 def torque(r):
     return float(r.get("max_abs_torque", r.get("max_tau")))
 
@@ -137,7 +142,7 @@ def main(argv):
                 else:
                     c = cs[0]
                     h = "".join(mark[l] for l in laws if l in c and held(c[l])) or "-"
-                    out.append(f"{h} / {cone(c['optimal']):.2f}" if "optimal" in c else h)
+                    out.append(f"{h} / {ratio(cone(c['optimal']))}" if "optimal" in c else h)
             print(f"| {rv} | " + " | ".join(out) + " |")
 
     total = len(cells)
