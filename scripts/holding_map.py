@@ -155,7 +155,9 @@ def main(argv):
         for v in values(cells, cell_axes, key):
             sub = [c for k, c in cells.items() if k[at[key]] == v]
             counts = ", ".join(f"{l} {sum(1 for c in sub if l in c and held(c[l]))}" for l in laws)
-            print(f"  {key} = {v}: {len(sub)} cells; {counts}")
+            ok = [c["optimal"] for c in sub if "optimal" in c and held(c["optimal"])]
+            price = f"; held optimal runs: max N'F^d median {median([float(r['max_internal_force_d']) for r in ok]):.1f} N, max |tau| median {median([torque(r) for r in ok]):.1f} N m" if ok else ""
+            print(f"  {key} = {v}: {len(sub)} cells; {counts}{price}")
     if "optimal" not in laws:
         return
     others = [l for l in laws if l != "optimal"]
