@@ -1,7 +1,8 @@
 //! The closed loop at a control rate (docs/model.md, *Sampled control and
 //! sensors*): for each period k, at t_k = k T,
 //!
-//! 1. the sensors read the true state ([`crate::sensors`]; exact without them);
+//! 1. the sensors read the true state ([`crate::sensors`]; exact without them,
+//!    and no longer read once the object is released: τ is then zero);
 //! 2. the controller computes τ_c,k and its states' rates from that
 //!    measurement and the reference sampled at t_k;
 //! 3. the drives turn τ_c,k into the applied τ_k ([`crate::actuators`]);
@@ -98,14 +99,17 @@ impl<P: Plant + Clone, C: Controller + Clone> SampledLoop<P, C> {
             // the joint angles too: the sensors read them and the sample records them
             self.stepper.plant().record_joint_angles(x_plant, &mut self.true_kin);
             let kin = match &mut self.sensors {
-                None => &self.true_kin,
-                Some(s) => {
+                // Once the object is lost the controller lets go (τ = 0 below) and
+                // its sensors are no longer read: a measured pose of the limp arms
+                // (quantised q may be exactly singular) must not end the run.
+                Some(s) if holds => {
                     let (q, q_dot) = self.stepper.plant().joint_state(x_plant, &self.true_kin);
                     let obs = Observation { t, q, q_dot, z: self.true_kin.z, z_dot: self.true_kin.z_dot, wrench: Default::default(), held: holds };
                     let m = s.measure(&obs, &self.geometry);
                     measurement_kinematics(&self.geometry, &m, self.sigma_threshold, &mut self.measured_kin).map_err(|cause| SimError { t, cause })?;
                     &self.measured_kin
                 }
+                _ => &self.true_kin,
             };
             let mut control = self.controller.evaluate(t, kin);
             let (applied, saturated) = self.actuators.apply(&control.tau);

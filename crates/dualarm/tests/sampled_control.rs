@@ -337,3 +337,30 @@ fn the_pad_plant_chooses_its_own_step() {
     let e = sc.build().unwrap_err().to_string();
     assert!(e.starts_with("sim.dt = 0.001") && e.contains("stability bound"), "{e}");
 }
+
+#[test]
+fn with_encoder_pose_a_drop_lets_the_run_go_on_with_the_arms_limp() {
+    // The paper's F^d (no squeeze) drops the object on the pads within 0.11 s.
+    // The controller then lets go, and the limp arms swing through a pose where
+    // σ_min(J_i) < plant.sigma_min (about 0.17 s here). The pose measured from
+    // the encoders must not end the run there, as the plant's own does not
+    // (docs/holding.md, *The map at 1 kHz with encoder-derived pose*).
+    let mut sc = Scenario::default();
+    sc.plant.kind = dualarm::scenario::PlantKind::Friction;
+    sc.sim.dt = Some(1e-4);
+    sc.sim.duration = 0.3;
+    sc.controller.rate = Some(1000.0);
+    sc.controller.rbf.w0 = 0.0;
+    sc.sensors = Some(SensorSpec { encoder_counts: Some(1 << 17), pose: PoseSource::Kinematics, ..Default::default() });
+    let mut ex = sc.build().unwrap();
+    let mut rec = Recorder::with_capacity(ex.steps);
+    ex.run(&mut rec).expect("a dropped object does not end the run");
+    let s = ex.summarise(&rec.samples);
+    assert_eq!(rec.samples.len(), 301, "t = 0, 1 ms, ..., 0.3 s");
+    let dropped = s.dropped_at.expect("the paper's F^d drops the object");
+    let after: Vec<&Sample> = rec.samples.iter().filter(|r| r.get("t") > dropped).collect();
+    assert!(after.iter().all(|r| r.get("held") == 0.0), "a drop is final");
+    assert!(after.iter().all(|r| (1..=6).all(|j| r.get(&format!("tau{j}")) == 0.0)), "the controller lets go");
+    let sigma = after.iter().map(|r| r.get("sigma_min1").min(r.get("sigma_min2"))).fold(f64::INFINITY, f64::min);
+    assert!(sigma < sc.plant.sigma_min, "the limp arms pass near a singular pose (min sigma_min {sigma})");
+}
