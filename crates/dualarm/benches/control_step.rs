@@ -1,6 +1,8 @@
 //! The paper controller's step, eq. (19) (`Controller::control` of the
-//! reference scenario's `paper` controller) at a state on the reference path.
-//! Goal: < 0.3 µs median on one core.
+//! reference scenario's `paper` controller, which writes the rates of all 300
+//! weights) at a state on the reference path (issue 16's fourth row, goal
+//! ≤ 100 ns); and the same evaluation as the continuous loop's RK4 makes it,
+//! at a stage with the weights in factored form (`Controller::control_factored`).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use dualarm::control::Controller;
@@ -20,6 +22,13 @@ fn bench(c: &mut Criterion<common::Clock>) {
     c.bench_function("control_step/paper", |b| {
         b.iter(|| {
             let out = sys.controller.control(black_box(common::T_STATE), black_box(&kin), black_box(&r), black_box(&xc), &mut dstate);
+            black_box(out)
+        })
+    });
+    sys.controller.control_factored(common::T_STATE, &kin, &r, &xc, &mut dstate, 0, 0.0);
+    c.bench_function("control_step/paper_factored_stage", |b| {
+        b.iter(|| {
+            let out = sys.controller.control_factored(black_box(common::T_STATE), black_box(&kin), black_box(&r), black_box(&xc), &mut dstate, 1, 5e-4);
             black_box(out)
         })
     });

@@ -1,6 +1,10 @@
 //! The whole reference scenario: 3 s simulated, RK4 at 1 ms, the controller at
 //! every stage, every step's sample kept in memory (`Recorder::with_capacity`),
-//! then its `Summary`. Goal: ≥ 2000× faster than real time, i.e. ≤ 1.5 ms per run.
+//! then its `Summary` (issue 16's first row, goal ≤ 1.0 µs per step, 3 ms per
+//! run). And the same scenario with the sampled controller at 1 kHz
+//! (`controller.rate = 1000`, the plant's RK4 at 1 ms under the held torque,
+//! one control evaluation per period; issue 16's second row, goal ≤ 0.5 µs
+//! per step, 1.5 ms per run).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use dualarm::record::{Recorder, Summary};
@@ -16,6 +20,17 @@ fn bench(c: &mut Criterion<common::Clock>) {
     group.bench_function("paper_3s_dt1ms", |b| {
         b.iter(|| {
             let mut ex = ex.clone();
+            let mut rec = Recorder::with_capacity(ex.steps + 1);
+            ex.run(&mut rec).unwrap();
+            black_box(Summary::of(&rec.samples))
+        })
+    });
+    let mut sc = Scenario::default();
+    sc.controller.rate = Some(1000.0);
+    let sampled = sc.build().unwrap();
+    group.bench_function("paper_3s_sampled_1khz", |b| {
+        b.iter(|| {
+            let mut ex = sampled.clone();
             let mut rec = Recorder::with_capacity(ex.steps + 1);
             ex.run(&mut rec).unwrap();
             black_box(Summary::of(&rec.samples))

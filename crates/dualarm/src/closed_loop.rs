@@ -81,12 +81,10 @@ impl<P: Plant, C: Controller> ClosedLoop<P, C> {
     }
 }
 
-impl<P: Plant, C: Controller> System for ClosedLoop<P, C> {
-    fn dim(&self) -> usize {
-        self.plant_dim + self.controller.state_dim()
-    }
-
-    fn derivative(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), SimError> {
+impl<P: Plant, C: Controller> ClosedLoop<P, C> {
+    /// One evaluation: measure, reference, control (at RK4 stage `factored`
+    /// with the weights in factored form, if given), then the plant.
+    fn evaluate(&mut self, t: f64, x: &[f64], dxdt: &mut [f64], factored: Option<(usize, f64)>) -> Result<(), SimError> {
         let (xp, xc) = x.split_at(self.plant_dim);
         let (dxp, dxc) = dxdt.split_at_mut(self.plant_dim);
         self.last_valid = false;
@@ -94,18 +92,49 @@ impl<P: Plant, C: Controller> System for ClosedLoop<P, C> {
         out.t = t;
         let held = self.plant.measure_holding_into(t, xp, &mut out.kin)?;
         out.reference = self.trajectory.at(t);
-        out.control = self.controller.control(t, &out.kin, &out.reference, xc, dxc);
+        out.control = match factored {
+            None => self.controller.control(t, &out.kin, &out.reference, xc, dxc),
+            Some((stage, shift)) => self.controller.control_factored(t, &out.kin, &out.reference, xc, dxc, stage, shift),
+        };
         if !held {
             // The object has left the pads: the controller, which sees the object's
             // pose, lets go (τ = 0) and stops adapting, and the run goes on with the
             // arms limp and the object falling. Its outputs stay in the record.
             out.control.tau = nalgebra::Vector6::zeros();
             dxc.fill(0.0);
+            if let Some((stage, _)) = factored {
+                self.controller.zero_stage_rate(stage);
+            }
         }
         out.plant = PlantOutputs::default();
         self.plant.derivative(t, xp, &out.kin, &out.control.tau, dxp, &mut out.plant)?;
         self.last_valid = true;
         Ok(())
+    }
+}
+
+impl<P: Plant, C: Controller> System for ClosedLoop<P, C> {
+    fn dim(&self) -> usize {
+        self.plant_dim + self.controller.state_dim()
+    }
+
+    fn derivative(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), SimError> {
+        self.evaluate(t, x, dxdt, None)
+    }
+
+    /// Ŵ, when the controller's weight rate is rank one
+    /// ([`Controller::weights_rank_one`]).
+    fn factored_block(&self) -> Option<core::ops::Range<usize>> {
+        let nw = self.controller.weight_count();
+        (nw > 0 && self.controller.weights_rank_one()).then(|| self.plant_dim..self.plant_dim + nw)
+    }
+
+    fn derivative_factored(&mut self, t: f64, x: &[f64], dxdt: &mut [f64], stage: usize, shift: f64) -> Result<(), SimError> {
+        self.evaluate(t, x, dxdt, Some((stage, shift)))
+    }
+
+    fn advance_factored(&mut self, block: &mut [f64], dt: f64) {
+        self.controller.advance_weights(block, dt);
     }
 
     /// J holds the plant's stiff forces only ([`Plant::stiff_forces`]); the

@@ -161,6 +161,43 @@ impl Controller for AnyController {
             AnyController::Passive(c) => c.project_state(state),
         }
     }
+    fn weights_rank_one(&self) -> bool {
+        match self {
+            AnyController::Adaptive(c) => c.weights_rank_one(),
+            AnyController::ComputedTorque(c) => c.weights_rank_one(),
+            AnyController::Passive(c) => c.weights_rank_one(),
+        }
+    }
+    fn control_factored(
+        &mut self,
+        t: f64,
+        kin: &GraspKinematics,
+        r: &Reference,
+        state: &[f64],
+        dstate: &mut [f64],
+        stage: usize,
+        shift: f64,
+    ) -> ControlOutputs {
+        match self {
+            AnyController::Adaptive(c) => c.control_factored(t, kin, r, state, dstate, stage, shift),
+            AnyController::ComputedTorque(c) => c.control_factored(t, kin, r, state, dstate, stage, shift),
+            AnyController::Passive(c) => c.control_factored(t, kin, r, state, dstate, stage, shift),
+        }
+    }
+    fn zero_stage_rate(&mut self, stage: usize) {
+        match self {
+            AnyController::Adaptive(c) => c.zero_stage_rate(stage),
+            AnyController::ComputedTorque(c) => c.zero_stage_rate(stage),
+            AnyController::Passive(c) => c.zero_stage_rate(stage),
+        }
+    }
+    fn advance_weights(&self, w: &mut [f64], dt: f64) {
+        match self {
+            AnyController::Adaptive(c) => c.advance_weights(w, dt),
+            AnyController::ComputedTorque(c) => c.advance_weights(w, dt),
+            AnyController::Passive(c) => c.advance_weights(w, dt),
+        }
+    }
 }
 
 /// The closed loop a scenario describes.

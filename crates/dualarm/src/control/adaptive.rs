@@ -73,6 +73,19 @@ pub struct AdaptiveController {
     update_law: UpdateLaw,
     /// Workspace: the m activations h(x).
     h: Vec<f64>,
+    /// Workspace of the factored RK4 step: the activations h_k of its four
+    /// stages (m each) and their ξ_k ([`Controller::control_factored`]).
+    stage_h: Vec<f64>,
+    stage_xi: [Vector6<f64>; 4],
+}
+
+/// How [`AdaptiveController::evaluate`] treats the weights' rate.
+#[derive(Debug, Clone, Copy)]
+enum WeightRate {
+    /// Ŵ as given; its rate written into the state rate.
+    Full,
+    /// RK4 stage `stage` in factored form: Ŵ_n + `shift` K_{stage−1}; the rate kept.
+    Factored { stage: usize, shift: f64 },
 }
 
 impl AdaptiveController {
@@ -81,7 +94,18 @@ impl AdaptiveController {
     pub fn new(model: DualArm, gains: Gains, variant: Variant, network: Option<NetworkPart>, object_model: bool) -> Self {
         let m = network.as_ref().map_or(0, |n| n.net.nodes());
         let squeeze = SqueezeLaw { mode: Squeeze::Off, friction: 1.0, margin: 0.0, half_width: 0.0, min_normal_force: 0.0, max_normal_force: f64::INFINITY };
-        Self { model, gains, variant, network, object_model, squeeze, update_law: UpdateLaw::default(), h: vec![0.0; m] }
+        Self {
+            model,
+            gains,
+            variant,
+            network,
+            object_model,
+            squeeze,
+            update_law: UpdateLaw::default(),
+            h: vec![0.0; m],
+            stage_h: vec![0.0; 4 * m],
+            stage_xi: [Vector6::zeros(); 4],
+        }
     }
 
     /// The same controller with the squeeze `squeeze` added to its desired
@@ -148,6 +172,41 @@ impl Controller for AdaptiveController {
     }
 
     fn control(&mut self, _t: f64, kin: &GraspKinematics, r: &Reference, state: &[f64], dstate: &mut [f64]) -> ControlOutputs {
+        self.evaluate(kin, r, state, dstate, WeightRate::Full)
+    }
+
+    fn weights_rank_one(&self) -> bool {
+        self.network.is_some() && self.update_law.is_paper()
+    }
+
+    fn control_factored(
+        &mut self,
+        _t: f64,
+        kin: &GraspKinematics,
+        r: &Reference,
+        state: &[f64],
+        dstate: &mut [f64],
+        stage: usize,
+        shift: f64,
+    ) -> ControlOutputs {
+        debug_assert!(self.weights_rank_one() && stage < 4);
+        self.evaluate(kin, r, state, dstate, WeightRate::Factored { stage, shift })
+    }
+
+    fn zero_stage_rate(&mut self, stage: usize) {
+        self.stage_xi[stage] = Vector6::zeros();
+    }
+
+    fn advance_weights(&self, w: &mut [f64], dt: f64) {
+        if let Some(n) = &self.network {
+            n.net.advance_rk4(w, &self.stage_h, &self.stage_xi, dt);
+        }
+    }
+}
+
+impl AdaptiveController {
+    /// Eq. (19) at one evaluation, with the weights as `mode` says.
+    fn evaluate(&mut self, kin: &GraspKinematics, r: &Reference, state: &[f64], dstate: &mut [f64], mode: WeightRate) -> ControlOutputs {
         let g = &self.gains;
         let err = TrackingError::new(kin, r, &g.lambda);
         let xi = joint_error(kin, &err.s);
@@ -163,12 +222,29 @@ impl Controller for AdaptiveController {
         let nw = self.weight_count();
         if let Some(n) = &self.network {
             let x = Vector6::new(err.e.x, err.e.y, err.e.z, err.ed.x, err.ed.y, err.ed.z);
-            n.net.activations(&x, &mut self.h);
             let w_hat = &state[..nw];
-            tau += n.net.output(w_hat, &self.h);
-            n.net.weight_rate(&self.h, &xi, &mut dstate[..nw]);
-            if !self.update_law.is_paper() {
-                self.update_law.weight_rate(w_hat, &mut dstate[..nw], n.net.rate(), xi.norm(), err.s.norm());
+            match mode {
+                WeightRate::Full => {
+                    n.net.activations(&x, &mut self.h);
+                    tau += n.net.output(w_hat, &self.h);
+                    n.net.weight_rate(&self.h, &xi, &mut dstate[..nw]);
+                    if !self.update_law.is_paper() {
+                        self.update_law.weight_rate(w_hat, &mut dstate[..nw], n.net.rate(), xi.norm(), err.s.norm());
+                    }
+                }
+                WeightRate::Factored { stage, shift } => {
+                    // (Ŵ_n + shift Γ h' ξ'ᵀ)ᵀ h = Ŵ_nᵀ h + shift Γ (h'·h) ξ'
+                    let m = n.net.nodes();
+                    let (before, this) = self.stage_h.split_at_mut(stage * m);
+                    let h = &mut this[..m];
+                    n.net.activations(&x, h);
+                    tau += n.net.output(w_hat, h);
+                    if stage > 0 {
+                        let c = shift * n.net.rate() * n.net.activation_dot(&before[(stage - 1) * m..], h);
+                        tau += self.stage_xi[stage - 1] * c;
+                    }
+                    self.stage_xi[stage] = xi;
+                }
             }
         }
         if self.object_model {

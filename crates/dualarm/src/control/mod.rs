@@ -74,6 +74,43 @@ pub trait Controller {
     /// Projects the state back into the bounds of the update law after a
     /// discrete step ([`update_law::UpdateLaw::project_state`]); nothing by default.
     fn project_state(&self, _state: &mut [f64]) {}
+
+    /// Whether the weights' rate is rank one and free of Ŵ, `dŴ/dt = Γ h ξᵀ`
+    /// (the paper's law, eq. 27, with no modification that reads Ŵ): then
+    /// RK4 may carry Ŵ in factored form ([`crate::sim::rk4::Rk4`];
+    /// docs/model.md#integration-and-the-closed-loop). False by default; a
+    /// controller that says true implements the three methods below.
+    fn weights_rank_one(&self) -> bool {
+        false
+    }
+
+    /// [`Controller::control`] at RK4 stage `stage` (0–3) with the weights in
+    /// factored form: `state[..weight_count()]` holds Ŵ_n, the weights at the
+    /// start of the step, and the stage's weights are
+    /// `Ŵ_n + shift Γ h ξᵀ` with the `h, ξ` this controller kept at stage
+    /// `stage − 1` (shift 0 at stage 0). Keeps this stage's `h, ξ` and writes
+    /// `dstate` beyond the weights only.
+    fn control_factored(
+        &mut self,
+        t: f64,
+        kin: &GraspKinematics,
+        r: &Reference,
+        state: &[f64],
+        dstate: &mut [f64],
+        _stage: usize,
+        _shift: f64,
+    ) -> ControlOutputs {
+        self.control(t, kin, r, state, dstate)
+    }
+
+    /// Sets the weight rate kept for RK4 stage `stage` to zero (the object left
+    /// the pads: the controller stops adapting).
+    fn zero_stage_rate(&mut self, _stage: usize) {}
+
+    /// The RK4 update of the weights `w` over a step of `dt` from the rates
+    /// kept at its four stages: `Ŵ ← Ŵ + dt/6 (K₁ + 2 (K₂ + K₃) + K₄)`,
+    /// `K_k = Γ h_k ξ_kᵀ`.
+    fn advance_weights(&self, _w: &mut [f64], _dt: f64) {}
 }
 
 /// The controller gains of eqs. (11), (14), (16)–(17), all diagonal.

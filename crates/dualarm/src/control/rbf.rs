@@ -129,15 +129,26 @@ impl RbfNetwork {
         rest.copy_from_slice(&lane_h[..k]);
     }
 
-    /// `Ŵᵀ h` (eq. 22), a torque per joint.
+    /// `Ŵᵀ h` (eq. 22), a torque per joint. The sum over the m nodes runs in
+    /// two interleaved partial sums (even and odd nodes), so that the
+    /// additions need not wait on each other, then `s_even + s_odd`.
     pub fn output(&self, w_hat: &[f64], h: &[f64]) -> Vector6<f64> {
-        let mut y = [0.0; OUTPUTS];
-        for (row, hj) in w_hat.chunks_exact(OUTPUTS).zip(&h[..self.nodes]) {
+        let (mut even, mut odd) = ([0.0; OUTPUTS], [0.0; OUTPUTS]);
+        let mut pairs = w_hat[..self.nodes * OUTPUTS].chunks_exact(2 * OUTPUTS);
+        let mut hs = h[..self.nodes].chunks_exact(2);
+        for (rows, hp) in (&mut pairs).zip(&mut hs) {
+            let (a, b) = rows.split_at(OUTPUTS);
             for k in 0..OUTPUTS {
-                y[k] += row[k] * hj;
+                even[k] += a[k] * hp[0];
+                odd[k] += b[k] * hp[1];
             }
         }
-        Vector6::from(y)
+        if let (Some(&hj), row) = (hs.remainder().first(), pairs.remainder()) {
+            for k in 0..OUTPUTS {
+                even[k] += row[k] * hj;
+            }
+        }
+        Vector6::from_fn(|k, _| even[k] + odd[k])
     }
 
     /// `dŴ/dt = Γ h ξᵀ` into `dw` (row-major like Ŵ).
@@ -149,6 +160,43 @@ impl RbfNetwork {
                 *r = g * x;
             }
         }
+    }
+
+    /// The RK4 update of Ŵ over a step of `dt` from its four rank-one stage
+    /// rates, `Ŵ ← Ŵ + dt/6 (K₁ + 2 (K₂ + K₃) + K₄)`, `K_k = Γ h_k ξ_kᵀ`
+    /// (`h` holds the four stages' activations one after another, m each).
+    /// Each entry of K_k is formed as [`RbfNetwork::weight_rate`] forms it and
+    /// combined as RK4 combines its stages, so this rounds as RK4 over the
+    /// full state would, given the same h_k and ξ_k.
+    pub fn advance_rk4(&self, w_hat: &mut [f64], h: &[f64], xi: &[Vector6<f64>; 4], dt: f64) {
+        let m = self.nodes;
+        let h6 = dt / 6.0;
+        let xi: [[f64; OUTPUTS]; 4] = [xi[0].into(), xi[1].into(), xi[2].into(), xi[3].into()];
+        let (h1, rest) = h.split_at(m);
+        let (h2, rest) = rest.split_at(m);
+        let (h3, h4) = rest.split_at(m);
+        for ((((row, a), b), c), d) in w_hat.chunks_exact_mut(OUTPUTS).zip(h1).zip(h2).zip(h3).zip(&h4[..m]) {
+            let g = [self.rate * a, self.rate * b, self.rate * c, self.rate * d];
+            for k in 0..OUTPUTS {
+                let (k1, k2, k3, k4) = (g[0] * xi[0][k], g[1] * xi[1][k], g[2] * xi[2][k], g[3] * xi[3][k]);
+                row[k] += h6 * (k1 + 2.0 * (k2 + k3) + k4);
+            }
+        }
+    }
+
+    /// `h · h'`, the dot product of two activation vectors (m each), in four
+    /// independent partial sums.
+    pub fn activation_dot(&self, h: &[f64], h2: &[f64]) -> f64 {
+        let mut s = [0.0; 4];
+        let mut a = h[..self.nodes].chunks_exact(4);
+        let mut b = h2[..self.nodes].chunks_exact(4);
+        for (x, y) in (&mut a).zip(&mut b) {
+            for l in 0..4 {
+                s[l] += x[l] * y[l];
+            }
+        }
+        let tail: f64 = a.remainder().iter().zip(b.remainder()).map(|(x, y)| x * y).sum();
+        (s[0] + s[1]) + (s[2] + s[3]) + tail
     }
 
     /// The Frobenius norm ‖Ŵ‖, summed in [`OUTPUTS`] independent partial sums
@@ -179,6 +227,21 @@ mod tests {
             let w: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin() * 3.0).collect();
             let want = w.iter().map(|v| v * v).sum::<f64>().sqrt();
             assert!((RbfNetwork::weight_norm(&w) - want).abs() <= 1e-14 * want.max(1.0), "n={n}");
+        }
+    }
+
+    #[test]
+    fn output_is_the_plain_sum_over_the_nodes() {
+        for m in [1, 2, 3, 4, 5, 7, 8, 50, 51] {
+            let net = RbfNetwork::new(m, -2.0, 2.0, 10.0, 2.0).unwrap();
+            let w: Vec<f64> = (0..m * OUTPUTS).map(|i| (i as f64 * 0.37).sin() * 3.0).collect();
+            let h: Vec<f64> = (0..m).map(|j| (j as f64 * 0.11).cos()).collect();
+            let y = net.output(&w, &h);
+            for k in 0..OUTPUTS {
+                let want: f64 = (0..m).map(|j| w[j * OUTPUTS + k] * h[j]).sum();
+                let scale: f64 = (0..m).map(|j| (w[j * OUTPUTS + k] * h[j]).abs()).sum();
+                assert!((y[k] - want).abs() <= 1e-14 * scale, "m={m} k={k}: {} vs {want}", y[k]);
+            }
         }
     }
 

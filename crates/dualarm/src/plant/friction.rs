@@ -126,6 +126,15 @@ impl Bodies {
         let tips = [model.arms[0].tip_pose_at(&angles[0]), model.arms[1].tip_pose_at(&angles[1])];
         Self { angles, tips, theta: SinCos::of(x[8]) }
     }
+
+    /// The same values from `kin`, this state's measurement (which holds the
+    /// link angles with their sines and cosines, and θ's): no `sin_cos` again.
+    fn of_measurement(model: &DualArm, x: &[f64], kin: &GraspKinematics) -> Self {
+        debug_assert!((0..2).all(|i| kin.angles[i].q == View(x).q(i)) && kin.theta.sin == x[8].sin(), "kin is the measurement of x");
+        let angles = kin.angles;
+        let tips = [model.arms[0].tip_pose_at(&angles[0]), model.arms[1].tip_pose_at(&angles[1])];
+        Self { angles, tips, theta: kin.theta }
+    }
 }
 
 impl FrictionPlant {
@@ -487,11 +496,11 @@ impl Plant for FrictionPlant {
         self.holds_at(x, &bodies, &self.contacts_at(x, &bodies))
     }
 
-    fn derivative(&self, t: f64, x: &[f64], _kin: &GraspKinematics, tau: &Vector6<f64>, dxdt: &mut [f64], out: &mut PlantOutputs) -> Result<(), SimError> {
+    fn derivative(&self, t: f64, x: &[f64], kin: &GraspKinematics, tau: &Vector6<f64>, dxdt: &mut [f64], out: &mut PlantOutputs) -> Result<(), SimError> {
         let v = View(x);
         let z = v.z();
         let o = Vector2::new(z.x, z.y);
-        let bodies = Bodies::new(&self.model, x);
+        let bodies = Bodies::of_measurement(&self.model, x, kin);
         let contacts = self.contacts_at(x, &bodies);
         let obj = &self.model.object;
         let mut wrench_on_object = -obj.gravity_wrench();

@@ -32,6 +32,27 @@ pub trait System {
     /// `f ← (I − g J)⁻¹ f` with the J and g of the last [`System::prepare_implicit`]
     /// (the default, J = 0, leaves `f` as it is).
     fn solve_implicit(&self, _f: &mut [f64]) {}
+
+    /// The block of the state that RK4 carries in factored form (None: every
+    /// entry is integrated alike, the default): a block whose rate at each
+    /// stage is a low-rank product that the system keeps itself, so that RK4
+    /// never forms the block's stage values or rates
+    /// ([`rk4::Rk4::step_observed`]). A system that gives a block implements
+    /// the two methods below.
+    fn factored_block(&self) -> Option<core::ops::Range<usize>> {
+        None
+    }
+    /// The derivative at RK4 stage `stage` (0–3) with the factored block of `x`
+    /// holding its value at the start of the step, X_n: the stage's value of
+    /// the block is `X_n + shift K_{stage−1}`, from the rate the system kept at
+    /// the previous stage. Writes `dxdt` outside the block; keeps this stage's
+    /// rate of the block.
+    fn derivative_factored(&mut self, t: f64, x: &[f64], dxdt: &mut [f64], _stage: usize, _shift: f64) -> Result<(), SimError> {
+        self.derivative(t, x, dxdt)
+    }
+    /// `X ← X + dt/6 (K₁ + 2 (K₂ + K₃) + K₄)` on the factored block `block`,
+    /// from the rates kept at the step's four stages.
+    fn advance_factored(&mut self, _block: &mut [f64], _dt: f64) {}
 }
 
 /// Which fixed-step integrator advances a run (`sim.integrator`).
