@@ -7,6 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export DUALARM_ROOT="$PWD"
+source scripts/target-level.sh
 
 for setup in scripts/setup/*.sh; do
     [ -e "$setup" ] || continue
