@@ -3,10 +3,14 @@
 
 Runs, interleaved round by round so both see the same load:
 
-* ours: `dualarm run --no-plots` on the reference scenario (rigid grasp,
+* ours: the Python package (`import dualarm`, when built into this
+  environment: `maturin develop --release -m crates/dualarm-py/Cargo.toml`)
+  in this process with the samples kept in memory, else `dualarm run
+  --no-plots`, whose time includes writing the CSV rows; on the reference scenario (rigid grasp,
   the paper's controller at every RK4 stage, 1 ms) and on the pad plant's
   reference (plant.kind = "friction", controller.squeeze = "auto") with RK4 at
-  1e-4 s and with ROS2 at 5e-4 s; the time is the run's own simulation time
+  1e-4 s and with ROS2 at 5e-4 s, every run recorded once per millisecond
+  (sim.record_every); the time is the run's own simulation time
   (summary.json's wall_time_s: the stepping loop with the samples kept, not
   the process start or the CSV writing);
 * MuJoCo (its Python wheel) stepping the same 9-DoF chain, plant only (no
@@ -35,6 +39,11 @@ import tempfile
 import time
 
 import mujoco
+
+try:  # the Python package (crates/dualarm-py, `maturin develop`): ours in this process
+    import dualarm as pkg
+except ImportError:
+    pkg = None
 
 # the reference joint angles at the start pose z = (0.54, 1.4, 0) (tests/rigid_plant.rs)
 Q0 = [2.96972, -2.40377, -0.56594, 0.17187, 2.40377, 0.56594]
@@ -117,7 +126,24 @@ def time_mujoco(m, seconds):
     return elapsed / seconds, ncon / chunks
 
 
+def literal(v):
+    """A `--set` value as the Python package takes it (a TOML literal, else a string)."""
+    for conv in (int, float):
+        try:
+            return conv(v)
+        except ValueError:
+            pass
+    return v.strip('"')
+
+
 def time_ours(dualarm, sets, tmp):
+    if pkg is not None:
+        # in this process, as MuJoCo: the run's samples kept in memory, no CSV
+        sc = pkg.Scenario()
+        for kv in sets:
+            k, v = kv.split("=", 1)
+            sc = sc.set(k, literal(v))
+        return pkg.run(sc).summary["wall_time_s"] / 3.0
     out = tempfile.mkdtemp(dir=tmp)
     os.rmdir(out)  # `dualarm run --out` makes the folder and refuses one in use
     args = [dualarm, "run", "--no-plots", "--out", out, *sum((["--set", s] for s in sets), [])]
@@ -137,8 +163,10 @@ def main():
     pad = ["plant.kind=friction", "controller.squeeze=auto"]
     ours_cases = {
         "ours: reference (rigid, controller at every stage), RK4 1 ms": [],
-        "ours: pad plant, squeeze=auto, RK4 1e-4 s": pad + ["sim.dt=1e-4"],
-        "ours: pad plant, squeeze=auto, ROS2 5e-4 s": pad + ["sim.dt=5e-4", "sim.integrator=\"ros2\""],
+        # the pads recorded once per ms, as the rigid run (at every step, 1e-4 s,
+        # writing the CSV rows would cost more than simulating them)
+        "ours: pad plant, squeeze=auto, RK4 1e-4 s": pad + ["sim.dt=1e-4", "sim.record_every=10"],
+        "ours: pad plant, squeeze=auto, ROS2 5e-4 s": pad + ["sim.dt=5e-4", "sim.integrator=\"ros2\"", "sim.record_every=2"],
     }
     times = {k: [] for k in ours_cases}
     times["mujoco: rigid (2 welds), RK4 1 ms, plant only"] = []
@@ -153,6 +181,8 @@ def main():
             times["mujoco: pads (box contacts), implicitfast 1 ms, plant only"].append(t)
             ncon.append(n)
     print(f"machine: {os.cpu_count()} cores; load average {os.getloadavg()}; MuJoCo {mujoco.__version__}")
+    how = "the Python package, in this process, samples kept in memory" if pkg else f"{a.dualarm} run (CSV written as it runs)"
+    print(f"ours: {how}")
     print(f"MJCF: rigid from {src_r}; pads from {src_p} ({statistics.median(ncon):.1f} contact points on average)")
     print(f"{'case':66} {'s per simulated s':>18} {'x real time':>12}")
     med = {k: statistics.median(v) for k, v in times.items()}

@@ -7,6 +7,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use dualarm::control::Controller;
 use dualarm::plant::Plant;
+use dualarm::sim::Stage;
 use std::hint::black_box;
 
 mod common;
@@ -25,10 +26,17 @@ fn bench(c: &mut Criterion<common::Clock>) {
             black_box(out)
         })
     });
-    sys.controller.control_factored(common::T_STATE, &kin, &r, &xc, &mut dstate, 0, 0.0);
+    sys.controller.control_factored(common::T_STATE, &kin, &r, &xc, &mut dstate, Stage { index: 0, shift: 0.0 });
     c.bench_function("control_step/paper_factored_stage", |b| {
         b.iter(|| {
-            let out = sys.controller.control_factored(black_box(common::T_STATE), black_box(&kin), black_box(&r), black_box(&xc), &mut dstate, 1, 5e-4);
+            let out = sys.controller.control_factored(
+                black_box(common::T_STATE),
+                black_box(&kin),
+                black_box(&r),
+                black_box(&xc),
+                &mut dstate,
+                Stage { index: 1, shift: 5e-4 },
+            );
             black_box(out)
         })
     });

@@ -8,7 +8,7 @@ use crate::error::SimError;
 use crate::model::GraspKinematics;
 use crate::plant::stiff::StiffSolve;
 use crate::plant::{Plant, PlantOutputs};
-use crate::sim::System;
+use crate::sim::{Stage, System};
 use crate::trajectory::{Path, Reference};
 
 /// Everything computed at the last evaluation of the closed loop.
@@ -84,7 +84,7 @@ impl<P: Plant, C: Controller> ClosedLoop<P, C> {
 impl<P: Plant, C: Controller> ClosedLoop<P, C> {
     /// One evaluation: measure, reference, control (at RK4 stage `factored`
     /// with the weights in factored form, if given), then the plant.
-    fn evaluate(&mut self, t: f64, x: &[f64], dxdt: &mut [f64], factored: Option<(usize, f64)>) -> Result<(), SimError> {
+    fn evaluate(&mut self, t: f64, x: &[f64], dxdt: &mut [f64], factored: Option<Stage>) -> Result<(), SimError> {
         let (xp, xc) = x.split_at(self.plant_dim);
         let (dxp, dxc) = dxdt.split_at_mut(self.plant_dim);
         self.last_valid = false;
@@ -94,7 +94,7 @@ impl<P: Plant, C: Controller> ClosedLoop<P, C> {
         out.reference = self.trajectory.at(t);
         out.control = match factored {
             None => self.controller.control(t, &out.kin, &out.reference, xc, dxc),
-            Some((stage, shift)) => self.controller.control_factored(t, &out.kin, &out.reference, xc, dxc, stage, shift),
+            Some(stage) => self.controller.control_factored(t, &out.kin, &out.reference, xc, dxc, stage),
         };
         if !held {
             // The object has left the pads: the controller, which sees the object's
@@ -102,8 +102,8 @@ impl<P: Plant, C: Controller> ClosedLoop<P, C> {
             // arms limp and the object falling. Its outputs stay in the record.
             out.control.tau = nalgebra::Vector6::zeros();
             dxc.fill(0.0);
-            if let Some((stage, _)) = factored {
-                self.controller.zero_stage_rate(stage);
+            if let Some(stage) = factored {
+                self.controller.zero_stage_rate(stage.index);
             }
         }
         out.plant = PlantOutputs::default();
@@ -129,8 +129,8 @@ impl<P: Plant, C: Controller> System for ClosedLoop<P, C> {
         (nw > 0 && self.controller.weights_rank_one()).then(|| self.plant_dim..self.plant_dim + nw)
     }
 
-    fn derivative_factored(&mut self, t: f64, x: &[f64], dxdt: &mut [f64], stage: usize, shift: f64) -> Result<(), SimError> {
-        self.evaluate(t, x, dxdt, Some((stage, shift)))
+    fn derivative_factored(&mut self, t: f64, x: &[f64], dxdt: &mut [f64], stage: Stage) -> Result<(), SimError> {
+        self.evaluate(t, x, dxdt, Some(stage))
     }
 
     fn advance_factored(&mut self, block: &mut [f64], dt: f64) {

@@ -24,7 +24,7 @@ use crate::scenario::{ArmSpec, ControllerKind, NominalArm, PlantKind, Scenario};
 use crate::sensors::Sensors;
 use crate::sim::sampled::PlantStepper;
 use crate::sim::step::{choose_step, Step};
-use crate::sim::{simulate_with, step_count, Integrator, Observer, System};
+use crate::sim::{simulate_with, step_count, Integrator, Observer, Stage, System};
 use crate::trajectory::{Quintic, Reference};
 
 /// Any plant a scenario can name (enum dispatch keeps the loop monomorphic).
@@ -168,20 +168,11 @@ impl Controller for AnyController {
             AnyController::Passive(c) => c.weights_rank_one(),
         }
     }
-    fn control_factored(
-        &mut self,
-        t: f64,
-        kin: &GraspKinematics,
-        r: &Reference,
-        state: &[f64],
-        dstate: &mut [f64],
-        stage: usize,
-        shift: f64,
-    ) -> ControlOutputs {
+    fn control_factored(&mut self, t: f64, kin: &GraspKinematics, r: &Reference, state: &[f64], dstate: &mut [f64], stage: Stage) -> ControlOutputs {
         match self {
-            AnyController::Adaptive(c) => c.control_factored(t, kin, r, state, dstate, stage, shift),
-            AnyController::ComputedTorque(c) => c.control_factored(t, kin, r, state, dstate, stage, shift),
-            AnyController::Passive(c) => c.control_factored(t, kin, r, state, dstate, stage, shift),
+            AnyController::Adaptive(c) => c.control_factored(t, kin, r, state, dstate, stage),
+            AnyController::ComputedTorque(c) => c.control_factored(t, kin, r, state, dstate, stage),
+            AnyController::Passive(c) => c.control_factored(t, kin, r, state, dstate, stage),
         }
     }
     fn zero_stage_rate(&mut self, stage: usize) {

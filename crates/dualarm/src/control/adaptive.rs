@@ -28,6 +28,7 @@ use crate::grasp::side_sign;
 use crate::model::{DualArm, GraspKinematics};
 use crate::plant::rigid::{paper_wrench, RigidGrasp};
 use crate::plant::ContactWrench;
+use crate::sim::Stage;
 use crate::trajectory::Reference;
 
 /// The joint torques `J_iᵀ W_i` that apply the paper-frame wrenches `w`
@@ -179,18 +180,9 @@ impl Controller for AdaptiveController {
         self.network.is_some() && self.update_law.is_paper()
     }
 
-    fn control_factored(
-        &mut self,
-        _t: f64,
-        kin: &GraspKinematics,
-        r: &Reference,
-        state: &[f64],
-        dstate: &mut [f64],
-        stage: usize,
-        shift: f64,
-    ) -> ControlOutputs {
-        debug_assert!(self.weights_rank_one() && stage < 4);
-        self.evaluate(kin, r, state, dstate, WeightRate::Factored { stage, shift })
+    fn control_factored(&mut self, _t: f64, kin: &GraspKinematics, r: &Reference, state: &[f64], dstate: &mut [f64], stage: Stage) -> ControlOutputs {
+        debug_assert!(self.weights_rank_one() && stage.index < 4);
+        self.evaluate(kin, r, state, dstate, WeightRate::Factored { stage: stage.index, shift: stage.shift })
     }
 
     fn zero_stage_rate(&mut self, stage: usize) {

@@ -21,6 +21,7 @@ use nalgebra::{Vector2, Vector3, Vector4, Vector6};
 
 use crate::error::{positive, ParamError};
 use crate::model::GraspKinematics;
+use crate::sim::Stage;
 use crate::trajectory::Reference;
 
 /// What a controller reports at one evaluation.
@@ -84,22 +85,13 @@ pub trait Controller {
         false
     }
 
-    /// [`Controller::control`] at RK4 stage `stage` (0–3) with the weights in
+    /// [`Controller::control`] at RK4 stage `stage` with the weights in
     /// factored form: `state[..weight_count()]` holds Ŵ_n, the weights at the
     /// start of the step, and the stage's weights are
     /// `Ŵ_n + shift Γ h ξᵀ` with the `h, ξ` this controller kept at stage
-    /// `stage − 1` (shift 0 at stage 0). Keeps this stage's `h, ξ` and writes
+    /// `index − 1` (shift 0 at stage 0). Keeps this stage's `h, ξ` and writes
     /// `dstate` beyond the weights only.
-    fn control_factored(
-        &mut self,
-        t: f64,
-        kin: &GraspKinematics,
-        r: &Reference,
-        state: &[f64],
-        dstate: &mut [f64],
-        _stage: usize,
-        _shift: f64,
-    ) -> ControlOutputs {
+    fn control_factored(&mut self, t: f64, kin: &GraspKinematics, r: &Reference, state: &[f64], dstate: &mut [f64], _stage: Stage) -> ControlOutputs {
         self.control(t, kin, r, state, dstate)
     }
 

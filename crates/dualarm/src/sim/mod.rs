@@ -42,17 +42,28 @@ pub trait System {
     fn factored_block(&self) -> Option<core::ops::Range<usize>> {
         None
     }
-    /// The derivative at RK4 stage `stage` (0–3) with the factored block of `x`
+    /// The derivative at RK4 stage `stage` with the factored block of `x`
     /// holding its value at the start of the step, X_n: the stage's value of
-    /// the block is `X_n + shift K_{stage−1}`, from the rate the system kept at
+    /// the block is `X_n + shift K_{index−1}`, from the rate the system kept at
     /// the previous stage. Writes `dxdt` outside the block; keeps this stage's
     /// rate of the block.
-    fn derivative_factored(&mut self, t: f64, x: &[f64], dxdt: &mut [f64], _stage: usize, _shift: f64) -> Result<(), SimError> {
+    fn derivative_factored(&mut self, t: f64, x: &[f64], dxdt: &mut [f64], _stage: Stage) -> Result<(), SimError> {
         self.derivative(t, x, dxdt)
     }
     /// `X ← X + dt/6 (K₁ + 2 (K₂ + K₃) + K₄)` on the factored block `block`,
     /// from the rates kept at the step's four stages.
     fn advance_factored(&mut self, _block: &mut [f64], _dt: f64) {}
+}
+
+/// An RK4 stage in factored form ([`System::derivative_factored`]): stage
+/// `index` (0–3) evaluates the factored block at `X_n + shift K_{index−1}`
+/// (shift 0 at stage 0).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stage {
+    /// 0–3.
+    pub index: usize,
+    /// The multiple of the previous stage's rate in this stage's value, s.
+    pub shift: f64,
 }
 
 /// Which fixed-step integrator advances a run (`sim.integrator`).

@@ -1,7 +1,7 @@
 //! The classical fourth-order Runge–Kutta method with a fixed step and
 //! preallocated stage buffers: after [`Rk4::new`], stepping never allocates.
 
-use super::{Observer, System};
+use super::{Observer, Stage, System};
 use crate::error::SimError;
 
 /// RK4 stage buffers for a state of fixed length.
@@ -88,7 +88,7 @@ impl Rk4 {
     ) -> Result<(), SimError> {
         debug_assert_eq!(x.len(), self.k1.len());
         let (a, b) = (block.start, block.end);
-        system.derivative_factored(t, x, &mut self.k1, 0, 0.0)?;
+        system.derivative_factored(t, x, &mut self.k1, Stage { index: 0, shift: 0.0 })?;
         if observer.wants_outputs() {
             system.complete_outputs(t, x);
         }
@@ -101,11 +101,11 @@ impl Rk4 {
             axpy(&mut out[b..], &x[b..], h, &k[b..]);
         };
         outside(&mut self.tmp, x, h2, &self.k1);
-        system.derivative_factored(t + h2, &self.tmp, &mut self.k2, 1, h2)?;
+        system.derivative_factored(t + h2, &self.tmp, &mut self.k2, Stage { index: 1, shift: h2 })?;
         outside(&mut self.tmp, x, h2, &self.k2);
-        system.derivative_factored(t + h2, &self.tmp, &mut self.k3, 2, h2)?;
+        system.derivative_factored(t + h2, &self.tmp, &mut self.k3, Stage { index: 2, shift: h2 })?;
         outside(&mut self.tmp, x, dt, &self.k3);
-        system.derivative_factored(t + dt, &self.tmp, &mut self.k4, 3, dt)?;
+        system.derivative_factored(t + dt, &self.tmp, &mut self.k4, Stage { index: 3, shift: dt })?;
         let h6 = dt / 6.0;
         combine(&mut x[..a], h6, &self.k1[..a], &self.k2[..a], &self.k3[..a], &self.k4[..a]);
         combine(&mut x[b..], h6, &self.k1[b..], &self.k2[b..], &self.k3[b..], &self.k4[b..]);
