@@ -19,11 +19,16 @@ fn sweep(scenarios: &[Scenario], threads: usize) -> f64 {
         for _ in 0..threads {
             s.spawn(|| {
                 let mut local = 0.0;
+                // one record per thread, reused run after run: a fresh 1.5 MB
+                // buffer per run is a fresh mapping, whose page faults the
+                // threads of one process take in turn
+                let mut rec = Recorder::with_capacity(0);
                 loop {
                     let k = next.fetch_add(1, Ordering::Relaxed);
                     let Some(sc) = scenarios.get(k) else { break };
                     let mut ex = sc.build().unwrap();
-                    let mut rec = Recorder::with_capacity(ex.steps + 1);
+                    rec.samples.clear();
+                    rec.samples.reserve(ex.steps + 1);
                     ex.run(&mut rec).unwrap();
                     local += Summary::of(&rec.samples).max_abs_error[0];
                 }
