@@ -14,7 +14,6 @@ mod model;
 mod run;
 mod scenario;
 mod sim;
-mod table;
 
 use pyo3::prelude::*;
 

@@ -186,7 +186,7 @@ impl PyRun {
 
     /// The summary table ``dualarm run`` prints.
     fn table(&self) -> String {
-        crate::table::render(&self.outcome.summary)
+        dualarm_io::run_folder::table::render(&self.outcome.summary)
     }
 
     /// Writes the run folder ``dualarm run --out DIR`` writes (``scenario.toml``,

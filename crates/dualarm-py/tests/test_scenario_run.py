@@ -49,6 +49,20 @@ def test_reference_run_equals_the_cli(cli, tmp_path):
         assert (tmp_path / "py" / f).read_bytes() == (tmp_path / "cli" / f).read_bytes(), f
 
 
+@pytest.mark.parametrize("sets", [[], [("plant.kind", "friction"), ("controller.squeeze", "auto"), ("sim.duration", 0.2)]])
+def test_table_is_the_one_the_cli_prints(cli, tmp_path, sets):
+    s = dualarm.Scenario()
+    for k, v in sets:
+        s = s.set(k, v)
+    table = dualarm.run(s).table()
+    args = sum((["--set", f"{k}={v}"] for k, v in sets), [])
+    out = cli("run", "--out", tmp_path / "cli", "--no-plots", *args)
+    assert out.returncode == 0, out.stderr
+    # one table for both front ends, the pads' rows included
+    assert table in out.stdout
+    assert ("held" in table) == bool(sets)
+
+
 def test_partial_scenario_with_sets_equals_the_cli(cli, tmp_path):
     path = tmp_path / "partial.toml"
     path.write_text(PARTIAL)

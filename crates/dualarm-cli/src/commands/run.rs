@@ -55,7 +55,7 @@ pub fn execute(args: &RunArgs) -> Result<u8, CliError> {
         ex.describe_steps()
     )?;
     let pending = run::run_pending(ex, &dir, args.force)?;
-    out!("{}", run::table::render(pending.outcome()))?;
+    out!("{}", run::table::render(&pending.outcome().summary))?;
     let figures = if args.no_plots { None } else { crate::report::command::after_run(pending.dir(), pending.outcome().error.is_some(), window)? };
     let outcome = pending.commit()?;
     report(&outcome)?;
@@ -98,7 +98,7 @@ fn report(o: &RunOutcome) -> Result<(), crate::output::OutputError> {
     )?;
     if let Some(t) = o.summary.dropped_at {
         let end = match &o.error {
-            Some(e) => format!("the simulation went on until {e} (the controller chasing a falling object)"),
+            Some(e) => format!("the simulation, the arms limp and the object falling, went on until {e}"),
             None => "the simulation went on to the end".into(),
         };
         outln!("the object was DROPPED at t = {t:.4} s; {end}; status \"dropped\" in summary.json")?;

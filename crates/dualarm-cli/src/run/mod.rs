@@ -2,13 +2,11 @@
 //! simulate it into a folder with [`dualarm_io::run_folder`] (rows streamed to
 //! disk, the folder built aside and renamed into place when whole).
 
-pub mod table;
-
 use std::path::Path;
 
 use dualarm::{Experiment, Scenario};
 use dualarm_io::run_folder::PendingRun;
-pub use dualarm_io::run_folder::{RunOutcome, PAPER_MAX_ABS_ERROR};
+pub use dualarm_io::run_folder::{table, RunOutcome};
 
 use crate::output::OutputError;
 use dualarm_io::scenario::ConfigError;

@@ -40,7 +40,7 @@ pub fn execute(dir: &Path, id: usize, out: &Path, no_plots: bool) -> Result<u8, 
     crate::output::outln!("sweep {}: run {id} alone, scenario `{}`", dir.display(), scenario.name)?;
     let (ex, _) = crate::run::prepare(&scenario)?;
     let pending = crate::run::run_pending(ex, out, false)?;
-    crate::output::out!("{}", crate::run::table::render(pending.outcome()))?;
+    crate::output::out!("{}", crate::run::table::render(&pending.outcome().summary))?;
     let figures = if no_plots { None } else { crate::report::command::after_run(pending.dir(), pending.outcome().error.is_some(), None)? };
     let outcome = pending.commit()?;
     crate::output::outln!("wrote {}: timeseries.csv ({} rows), summary.json, scenario.toml", outcome.dir.display(), outcome.summary.steps)?;

@@ -23,6 +23,7 @@
 
 mod digest;
 mod summary;
+pub mod table;
 mod timeseries;
 mod verify;
 

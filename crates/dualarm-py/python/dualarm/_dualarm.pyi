@@ -54,7 +54,7 @@ class Run:
     def to_pandas(self) -> Any:
         """The time series as a pandas.DataFrame (ImportError without pandas)."""
     def table(self) -> str:
-        """The summary table ``dualarm run`` prints."""
+        """The summary table ``dualarm run`` prints (its figures beside the paper's; on the pads also friction, slip and holding)."""
     def write(self, dir: _Path) -> "os.PathLike[str]":
         """Writes the run folder (scenario.toml, timeseries.csv, summary.json); returns its path."""
     @staticmethod

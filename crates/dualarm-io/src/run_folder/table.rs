@@ -1,6 +1,8 @@
-//! The short table a run prints: its figures beside the paper's.
+//! The short table of a run's summary, its figures beside the paper's: what
+//! `dualarm run` prints and Python's `Run.table()` returns.
 
-use super::RunOutcome;
+use dualarm::record::Summary;
+
 use super::PAPER_MAX_ABS_ERROR;
 
 /// A number for a table: 4 significant digits, or "-" when not finite.
@@ -12,9 +14,8 @@ pub fn num(x: f64) -> String {
     }
 }
 
-/// The table of one run.
-pub fn render(o: &RunOutcome) -> String {
-    let s = &o.summary;
+/// The table of one run's summary.
+pub fn render(s: &Summary) -> String {
     let p = PAPER_MAX_ABS_ERROR;
     let rows: [(&str, &str, f64, String); 9] = [
         ("max |e_x|", "m", s.max_abs_error[0], num(p[0])),
