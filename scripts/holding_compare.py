@@ -11,30 +11,18 @@ how far the held runs' figures moved and how many drop times changed.
 With -v it also lists every changed drop time.
 """
 import argparse
-import csv
 import re
 import sys
+
+from holding_map import read_rows
 
 FIGURES = ["max_abs_error_x", "max_abs_error_y", "max_abs_error_theta", "max_abs_torque", "max_cone_ratio1", "max_cone_ratio2"]
 
 
 def load(paths):
     """The runs of one map keyed by their grid values ((key, value) pairs)."""
-    runs, axes = {}, None
-    for path in paths:
-        with open(path, newline="") as f:
-            reader = csv.DictReader(f)
-            cols = reader.fieldnames or []
-            if "run" not in cols or "status" not in cols:
-                sys.exit(f"{path}: not a sweep results.csv (no run/status columns)")
-            these = cols[cols.index("run") + 1 : cols.index("status")]
-            if axes is None:
-                axes = these
-            elif these != axes:
-                sys.exit(f"{path}: grid keys {these} differ from the first file's {axes}")
-            for row in reader:
-                runs[tuple((k, row[k]) for k in axes)] = row
-    return runs
+    axes, rows = read_rows(paths)
+    return {tuple((k, row[k]) for k in axes): row for row in rows}
 
 
 def drop_time(row):

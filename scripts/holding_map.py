@@ -31,7 +31,7 @@ LAW = "controller.squeeze"
 MARK = {"off": "o", "auto": "a", "optimal": "O"}
 
 
-def read(paths):
+def read_rows(paths):
     """The rows of every CSV and their axes (the grid keys); the axes must agree."""
     axes, rows = None, []
     for path in paths:
@@ -46,6 +46,12 @@ def read(paths):
             elif these != axes:
                 sys.exit(f"{path}: grid keys {these} differ from the first file's {axes}")
             rows.extend(reader)
+    return axes, rows
+
+
+def read(paths):
+    """`read_rows`, for a map: the CSVs must have the squeeze law as an axis."""
+    axes, rows = read_rows(paths)
     if LAW not in axes:
         sys.exit(f"the CSVs have no {LAW} axis")
     return axes, rows

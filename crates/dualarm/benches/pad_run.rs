@@ -6,7 +6,6 @@
 //! Goal: ≤ 10 ms per run.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use dualarm::record::{Recorder, Summary};
 use dualarm::sim::Integrator;
 use std::hint::black_box;
 
@@ -22,14 +21,7 @@ fn bench(c: &mut Criterion<common::Clock>) {
         sc.sim.integrator = integrator;
         sc.sim.dt = Some(dt);
         let ex = sc.build().expect("the pad reference builds");
-        group.bench_function(name, |b| {
-            b.iter(|| {
-                let mut ex = ex.clone();
-                let mut rec = Recorder::with_capacity(ex.steps + 1);
-                ex.run(&mut rec).unwrap();
-                black_box(Summary::of(&rec.samples))
-            })
-        });
+        group.bench_function(name, |b| b.iter(|| black_box(common::run_recorded(&ex))));
     }
     group.finish();
 }

@@ -7,7 +7,6 @@
 //! per step, 1.5 ms per run).
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use dualarm::record::{Recorder, Summary};
 use dualarm::Scenario;
 use std::hint::black_box;
 
@@ -17,25 +16,11 @@ fn bench(c: &mut Criterion<common::Clock>) {
     let ex = Scenario::default().build().unwrap();
     let mut group = c.benchmark_group("reference_run");
     group.sample_size(50);
-    group.bench_function("paper_3s_dt1ms", |b| {
-        b.iter(|| {
-            let mut ex = ex.clone();
-            let mut rec = Recorder::with_capacity(ex.steps + 1);
-            ex.run(&mut rec).unwrap();
-            black_box(Summary::of(&rec.samples))
-        })
-    });
+    group.bench_function("paper_3s_dt1ms", |b| b.iter(|| black_box(common::run_recorded(&ex))));
     let mut sc = Scenario::default();
     sc.controller.rate = Some(1000.0);
     let sampled = sc.build().unwrap();
-    group.bench_function("paper_3s_sampled_1khz", |b| {
-        b.iter(|| {
-            let mut ex = sampled.clone();
-            let mut rec = Recorder::with_capacity(ex.steps + 1);
-            ex.run(&mut rec).unwrap();
-            black_box(Summary::of(&rec.samples))
-        })
-    });
+    group.bench_function("paper_3s_sampled_1khz", |b| b.iter(|| black_box(common::run_recorded(&sampled))));
     group.finish();
 }
 

@@ -26,6 +26,15 @@ pub fn reference_state() -> (Experiment, Vec<f64>) {
     (ex, x)
 }
 
+/// One whole run of (a copy of) `ex`, every sample kept in memory, then its
+/// summary: what the run benchmarks time.
+pub fn run_recorded(ex: &Experiment) -> dualarm::record::Summary {
+    let mut ex = ex.clone();
+    let mut rec = dualarm::record::Recorder::with_capacity(ex.steps + 1);
+    ex.run(&mut rec).expect("the benchmarked run does not fail");
+    dualarm::record::Summary::of(&rec.samples)
+}
+
 /// The pad-plant reference: the reference scenario on `plant.kind = "friction"`
 /// with `controller.squeeze = "auto"`, 3 s.
 pub fn pad_scenario() -> Scenario {
