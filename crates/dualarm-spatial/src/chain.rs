@@ -25,7 +25,8 @@ pub struct UrdfOptions {
     /// The base link; `None`: the URDF's root link.
     pub base: Option<String>,
     /// The tip link; `None`: follow the moving joints from the base while
-    /// there is one way on, and stop where there is none or several.
+    /// there is one way on, and stop where there is none or several (a
+    /// `<mimic>` joint is no way on).
     pub tip: Option<String>,
     /// Gravity in the world frame, m/s²; default `(0, 0, −9.81)`.
     pub gravity: Vector3<f64>,
@@ -147,6 +148,9 @@ impl<'a> Tree<'a> {
                 0 => return Ok(link),
                 1 => {
                     let joint = &self.robot.joints[ways[0]];
+                    if joint.mimic && joint.kind != RawKind::Fixed {
+                        return Ok(link);
+                    }
                     moved |= joint.kind != RawKind::Fixed;
                     link = self.link_index[joint.child.as_str()];
                 }

@@ -37,10 +37,12 @@ impl Inertia {
     }
 
     /// From mass `m`, centre of mass `c` (m) and the inertia `I_c` about the
-    /// centre of mass (kg m², axes of this frame): `I = I_c − m [c]²`.
+    /// centre of mass (kg m², axes of this frame): `I = I_c − m [c]²`
+    /// (made exactly symmetric: the mean of it and its transpose).
     pub fn from_com(mass: f64, com: Vector3<f64>, inertia_at_com: Matrix3<f64>) -> Self {
         let sc = skew(&com);
-        Self { mass, first_moment: com * mass, rotational: inertia_at_com - sc * sc * mass }
+        let i = inertia_at_com - sc * sc * mass;
+        Self { mass, first_moment: com * mass, rotational: (i + i.transpose()) * 0.5 }
     }
 
     /// From the ten parameters in Pinocchio's order (module doc).

@@ -163,10 +163,10 @@ fn inertial(ctx: &Ctx, node: roxmltree::Node, within: &str) -> Result<RawInertia
     for (k, a) in ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"].iter().enumerate() {
         v[k] = required_number(ctx, inode, &ie, a)?;
     }
+    // physical consistency is not checked (Pinocchio does not either): real
+    // descriptions carry moments of -5e-20 (iCub) or a tensor with a negative
+    // eigenvalue on a link fixed to the base (TIAGo's antennas)
     let [ixx, ixy, ixz, iyy, iyz, izz] = v;
-    if ixx < 0.0 || iyy < 0.0 || izz < 0.0 {
-        return Err(ctx.err(ie, format!("ixx, iyy, izz = {ixx}, {iyy}, {izz}: expected moments of inertia >= 0 kg m^2")));
-    }
     Ok(RawInertial { origin, mass, inertia: Matrix3::new(ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz) })
 }
 

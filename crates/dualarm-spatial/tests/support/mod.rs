@@ -4,6 +4,8 @@
 //! them fails with one line saying what to install: it never passes without them.
 #![allow(dead_code)]
 
+pub mod chain;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
