@@ -17,9 +17,10 @@ use crate::model::Model;
 pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &[f64]) -> &'a DMatrix<f64> {
     forward_kinematics(model, data, q);
     let n = model.nv();
-    for (i, joint) in model.joints().iter().enumerate() {
-        data.s_world[i] = world_axis(joint.kind.is_rotational(), &joint.axis, &data.placements[i]);
-        data.inertia_world[i] = joint.inertia.transformed(&data.placements[i]);
+    let rows = data.s_world.iter_mut().zip(data.inertia_world.iter_mut()).zip(&data.placements);
+    for (joint, ((s, inertia), o_m_i)) in model.joints().iter().zip(rows) {
+        *s = world_axis(joint.kind.is_rotational(), &joint.axis, o_m_i);
+        *inertia = joint.inertia.transformed(o_m_i);
     }
     for i in (0..n).rev() {
         if i + 1 < n {
@@ -27,10 +28,11 @@ pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &[f64]) -> &'a DMatrix<f64
             data.inertia_world[i] += child;
         }
         let fi = data.inertia_world[i].apply(&data.s_world[i]);
+        let m = data.mass_matrix.as_mut_slice(); // column-major
         for j in 0..=i {
-            let m = data.s_world[j].dot(&fi);
-            data.mass_matrix[(j, i)] = m;
-            data.mass_matrix[(i, j)] = m;
+            let mji = data.s_world[j].dot(&fi);
+            m[i * n + j] = mji;
+            m[j * n + i] = mji;
         }
     }
     for (j, s) in data.s_world.iter().enumerate() {

@@ -12,6 +12,7 @@ use nalgebra::{Matrix3, Matrix6, Vector3};
 
 use crate::motion::{Force, Motion};
 use crate::se3::{skew, Se3};
+use crate::small::{add, add_mat, congruence, cross, dot, mul_vec, scale, sub};
 
 /// Spatial inertia `(m, h, I)`: kg, kg m, kg m².
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -76,22 +77,35 @@ impl Inertia {
     /// force, N and N m, when `m` is an acceleration).
     #[inline]
     pub fn apply(&self, m: &Motion) -> Force {
-        Force { linear: m.linear * self.mass - self.first_moment.cross(&m.angular), angular: self.rotational * m.angular + self.first_moment.cross(&m.linear) }
+        Force {
+            linear: sub(&scale(&m.linear, self.mass), &cross(&self.first_moment, &m.angular)),
+            angular: add(&mul_vec(&self.rotational, &m.angular), &cross(&self.first_moment, &m.linear)),
+        }
     }
 
     /// The same body's inertia expressed in the parent frame of `placement`
     /// (`aMb`, self given in `b`): `h' = R h + m p`,
-    /// `I' = R I Rᵀ − ([h̃][p] + [p][h̃] + m [p]²)` with `h̃ = R h`.
-    #[inline]
+    /// `I' = R I Rᵀ − ([h̃][p] + [p][h̃] + m [p]²)` with `h̃ = R h`; since
+    /// `[a][b] = b aᵀ − (a·b) 1`, the bracket is
+    /// `p h̃ᵀ + h̃ pᵀ + m p pᵀ − (2 h̃·p + m p·p) 1`.
+    #[inline(always)]
     pub fn transformed(&self, placement: &Se3) -> Inertia {
         let r = &placement.rotation;
         let p = &placement.translation;
-        let h_rot = r * self.first_moment;
-        let rot = r * self.rotational * r.transpose();
-        let sp = skew(p);
-        let sh = skew(&h_rot);
-        let shift = sh * sp + sp * sh + sp * sp * self.mass;
-        Inertia { mass: self.mass, first_moment: h_rot + p * self.mass, rotational: rot - shift }
+        let m = self.mass;
+        let h = mul_vec(r, &self.first_moment);
+        let rot = congruence(r, &self.rotational);
+        let d = 2.0 * dot(&h, p) + m * dot(p, p);
+        // u = h̃ + m p / 2: p h̃ᵀ + h̃ pᵀ + m p pᵀ = p uᵀ + u pᵀ
+        let u = add(&h, &scale(p, 0.5 * m));
+        let s11 = 2.0 * p.x * u.x - d;
+        let s22 = 2.0 * p.y * u.y - d;
+        let s33 = 2.0 * p.z * u.z - d;
+        let s12 = p.x * u.y + u.x * p.y;
+        let s13 = p.x * u.z + u.x * p.z;
+        let s23 = p.y * u.z + u.y * p.z;
+        let shift = Matrix3::new(s11, s12, s13, s12, s22, s23, s13, s23, s33);
+        Inertia { mass: m, first_moment: add(&h, &scale(p, m)), rotational: add_mat(&rot, &(-shift)) }
     }
 
     /// The 6×6 matrix `[[m 1, −[h]], [[h], I]]` (acts on `(v, ω)`).
@@ -126,7 +140,7 @@ impl std::ops::AddAssign for Inertia {
     #[inline]
     fn add_assign(&mut self, o: Inertia) {
         self.mass += o.mass;
-        self.first_moment += o.first_moment;
-        self.rotational += o.rotational;
+        self.first_moment = add(&self.first_moment, &o.first_moment);
+        self.rotational = add_mat(&self.rotational, &o.rotational);
     }
 }

@@ -35,8 +35,8 @@ pub enum InspectError {
         /// The joints' names, comma-separated.
         joints: String,
     },
-    /// A value of `q` is not finite.
-    #[error("q[{index}] = {value}: expected a finite number (rad or m)")]
+    /// A value of `q` is not a finite number.
+    #[error("q[{index}] = \"{value}\": expected a finite number (rad or m), the values separated by commas")]
     QValue {
         /// Its index.
         index: usize,
@@ -101,6 +101,17 @@ pub struct Report {
     pub mass_matrix: Vec<Vec<f64>>,
     /// Gravity torques `g(q)` with gravity `(0, 0, −9.81)` m/s² in the base frame, N m.
     pub gravity: Vec<f64>,
+}
+
+/// `q` from text such as `0.1,-0.5,1e-3` (commas, spaces allowed around values).
+pub fn parse_q(text: &str) -> Result<Vec<f64>, InspectError> {
+    text.split(',')
+        .enumerate()
+        .map(|(index, t)| match t.trim().parse::<f64>() {
+            Ok(x) if x.is_finite() => Ok(x),
+            _ => Err(InspectError::QValue { index, value: t.trim().to_string() }),
+        })
+        .collect()
 }
 
 fn opt(x: f64) -> Option<f64> {

@@ -30,12 +30,12 @@ pub(crate) fn check_len(model: &Model, what: &str, x: &[f64]) {
 /// Joint placements at `q` (n entries): fills `data.joint_placements` and `data.placements`.
 pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) {
     check_len(model, "q", q);
-    let mut parent = *model.base_placement();
-    for (i, joint) in model.joints().iter().enumerate() {
-        let li = joint_placement(joint, q[i]);
-        parent = parent.compose(&li);
-        data.joint_placements[i] = li;
-        data.placements[i] = parent;
+    let mut parent = model.base_placement();
+    let rows = model.joints().iter().zip(q).zip(data.joint_placements.iter_mut().zip(data.placements.iter_mut()));
+    for ((joint, &qi), (li, oi)) in rows {
+        *li = joint_placement(joint, qi);
+        *oi = parent.compose(li);
+        parent = oi;
     }
 }
 

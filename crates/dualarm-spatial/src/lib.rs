@@ -38,9 +38,10 @@
 //! let mut data = Data::new(&model);
 //! let m = crba(&model, &mut data, &[0.0])[(0, 0)];
 //! assert!((m - (0.1 + 2.0 * 0.25)).abs() < 1e-12); // I_c + m r²
-//! // horizontal rod: gravity torque m g r about +y (gravity along −z)
+//! // a horizontal rod along +x, gravity along −z: gravity turns it by +m g r
+//! // about +y, so holding it takes τ = −m g r
 //! let tau = rnea(&model, &mut data, &[0.0], &[0.0], &[0.0])[0];
-//! assert!((tau - 2.0 * 9.81 * 0.5).abs() < 1e-12);
+//! assert!((tau + 2.0 * 9.81 * 0.5).abs() < 1e-12);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
@@ -60,6 +61,7 @@ pub mod motion;
 pub mod regressor;
 pub mod rnea;
 pub mod se3;
+mod small;
 pub mod urdf;
 
 pub use aba::aba;

@@ -9,6 +9,8 @@
 
 use nalgebra::{Vector3, Vector6};
 
+use crate::small::{add, cross, dot, scale, sub};
+
 /// A spatial motion vector (twist), `(v, ω)`: m/s and rad/s, or m/s² and rad/s².
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Motion {
@@ -48,18 +50,18 @@ impl Motion {
     /// `(ω × v_m + v × ω_m, ω × ω_m)`.
     #[inline]
     pub fn cross(&self, m: &Motion) -> Motion {
-        Motion { linear: self.angular.cross(&m.linear) + self.linear.cross(&m.angular), angular: self.angular.cross(&m.angular) }
+        Motion { linear: add(&cross(&self.angular, &m.linear), &cross(&self.linear, &m.angular)), angular: cross(&self.angular, &m.angular) }
     }
     /// Force cross product `self ×* f` (Featherstone eq. 2.32):
     /// `(ω × f, ω × n + v × f)`.
     #[inline]
     pub fn cross_force(&self, f: &Force) -> Force {
-        Force { linear: self.angular.cross(&f.linear), angular: self.angular.cross(&f.angular) + self.linear.cross(&f.linear) }
+        Force { linear: cross(&self.angular, &f.linear), angular: add(&cross(&self.angular, &f.angular), &cross(&self.linear, &f.linear)) }
     }
     /// Power `v·f + ω·n`, W.
     #[inline]
     pub fn dot(&self, f: &Force) -> f64 {
-        self.linear.dot(&f.linear) + self.angular.dot(&f.angular)
+        dot(&self.linear, &f.linear) + dot(&self.angular, &f.angular)
     }
 }
 
@@ -84,35 +86,35 @@ macro_rules! linear_ops {
             type Output = $t;
             #[inline]
             fn add(self, o: $t) -> $t {
-                $t { linear: self.linear + o.linear, angular: self.angular + o.angular }
+                $t { linear: add(&self.linear, &o.linear), angular: add(&self.angular, &o.angular) }
             }
         }
         impl std::ops::Sub for $t {
             type Output = $t;
             #[inline]
             fn sub(self, o: $t) -> $t {
-                $t { linear: self.linear - o.linear, angular: self.angular - o.angular }
+                $t { linear: sub(&self.linear, &o.linear), angular: sub(&self.angular, &o.angular) }
             }
         }
         impl std::ops::AddAssign for $t {
             #[inline]
             fn add_assign(&mut self, o: $t) {
-                self.linear += o.linear;
-                self.angular += o.angular;
+                self.linear = add(&self.linear, &o.linear);
+                self.angular = add(&self.angular, &o.angular);
             }
         }
         impl std::ops::Mul<f64> for $t {
             type Output = $t;
             #[inline]
             fn mul(self, s: f64) -> $t {
-                $t { linear: self.linear * s, angular: self.angular * s }
+                $t { linear: scale(&self.linear, s), angular: scale(&self.angular, s) }
             }
         }
         impl std::ops::Neg for $t {
             type Output = $t;
             #[inline]
             fn neg(self) -> $t {
-                $t { linear: -self.linear, angular: -self.angular }
+                $t { linear: scale(&self.linear, -1.0), angular: scale(&self.angular, -1.0) }
             }
         }
     };

@@ -11,31 +11,46 @@
 
 use nalgebra::{DMatrix, SMatrix, Vector3};
 
+use crate::motion::Force;
+use crate::small::{add, cross, scale, sub};
+
 use crate::data::Data;
-use crate::jacobian::world_axis;
-use crate::kinematics::check_len;
+use crate::joint::motion_subspace;
 use crate::model::Model;
 use crate::motion::Motion;
 
 /// The 6 × 10 regressor of one rigid body's wrench: `f = I a + v ×* I v = Y_b(v, a) π`
 /// with the twist `v` and the spatial acceleration `a` in the body's frame.
 pub fn body_regressor(v: &Motion, a: &Motion) -> SMatrix<f64, 6, 10> {
+    let cols = body_regressor_columns(v, a);
+    let mut y = SMatrix::<f64, 6, 10>::zeros();
+    for (k, c) in cols.iter().enumerate() {
+        for r in 0..3 {
+            y[(r, k)] = c.linear[r];
+            y[(3 + r, k)] = c.angular[r];
+        }
+    }
+    y
+}
+
+/// The ten columns of [`body_regressor`], each the wrench of a unit parameter:
+/// * `m`: `(a_v + ω × v, 0)`;
+/// * `h_k`: `(−e_k × α − ω × (e_k × ω), e_k × a_v + ω × (e_k × v) − v × (e_k × ω))`;
+/// * `I` entries (xx, xy, yy, xz, yz, zz): `(0, E α + ω × (E ω))` for the unit symmetric `E`.
+#[inline]
+pub(crate) fn body_regressor_columns(v: &Motion, a: &Motion) -> [Force; 10] {
     let (vl, w) = (&v.linear, &v.angular);
     let (al, alpha) = (&a.linear, &a.angular);
-    let mut y = SMatrix::<f64, 6, 10>::zeros();
-    // m: the linear acceleration of the frame's origin, a_v + ω × v
-    let lin_m = al + w.cross(vl);
-    y.fixed_view_mut::<3, 1>(0, 0).copy_from(&lin_m);
-    // h_k: f = −e_k × α − ω × (e_k × ω), n = e_k × a_v + ω × (e_k × v) − v × (e_k × ω)
+    let mut cols = [Force::zero(); 10];
+    cols[0].linear = add(al, &cross(w, vl));
     for k in 0..3 {
         let e = Vector3::ith(k, 1.0);
-        let e_w = e.cross(w);
-        let lin = -e.cross(alpha) - w.cross(&e_w);
-        let ang = e.cross(al) + w.cross(&e.cross(vl)) - vl.cross(&e_w);
-        y.fixed_view_mut::<3, 1>(0, 1 + k).copy_from(&lin);
-        y.fixed_view_mut::<3, 1>(3, 1 + k).copy_from(&ang);
+        let e_w = cross(&e, w);
+        cols[1 + k] = Force {
+            linear: scale(&add(&cross(&e, alpha), &cross(w, &e_w)), -1.0),
+            angular: sub(&add(&cross(&e, al), &cross(w, &cross(&e, vl))), &cross(vl, &e_w)),
+        };
     }
-    // I entries (xx, xy, yy, xz, yz, zz): n = E α + ω × (E ω) for the unit symmetric E
     let pairs = [(0, 0), (0, 1), (1, 1), (0, 2), (1, 2), (2, 2)];
     for (c, &(r, s)) in pairs.iter().enumerate() {
         let mut e_alpha = Vector3::zeros();
@@ -46,10 +61,9 @@ pub fn body_regressor(v: &Motion, a: &Motion) -> SMatrix<f64, 6, 10> {
             e_alpha[s] += alpha[r];
             e_w[s] += w[r];
         }
-        let ang = e_alpha + w.cross(&e_w);
-        y.fixed_view_mut::<3, 1>(3, 4 + c).copy_from(&ang);
+        cols[4 + c].angular = add(&e_alpha, &cross(w, &e_w));
     }
-    y
+    cols
 }
 
 /// The regressor of a free rigid body's wrench under gravity: the wrench `f`
@@ -61,28 +75,45 @@ pub fn rigid_body_regressor(v: &Motion, a: &Motion, gravity: &Vector3<f64>) -> S
 }
 
 /// The joint-torque regressor `Y(q, q̇, q̈)` (n × 10 n) with `τ = Y π`, `π` the
-/// bodies' parameters stacked base to tip, into `data.regressor`.
+/// bodies' parameters stacked base to tip, into `data.regressor` (its blocks
+/// below the block diagonal, joint j after body i, are never written: they
+/// keep the zeros of `Data::new`). Runs the
+/// forward pass of [`rnea`](crate::rnea) (gravity as `a_{−1} = −g`) and carries
+/// every joint axis down the chain in the current body's frame.
 pub fn joint_torque_regressor<'a>(model: &Model, data: &'a mut Data, q: &[f64], v: &[f64], a: &[f64]) -> &'a DMatrix<f64> {
-    check_len(model, "a", a);
-    crate::kinematics::forward_kinematics_motion(model, data, q, v, a);
-    let gravity = crate::rnea::base_acceleration(model);
+    crate::rnea::motion_pass(model, data, q, v, a);
     let n = model.nv();
+    let y = data.regressor.as_mut_slice(); // column-major, n rows
+                                           // data.s_world holds here S_j expressed in body i's frame, j ≤ i
+    let axes = &mut data.s_world;
     for (i, joint) in model.joints().iter().enumerate() {
-        data.s_world[i] = world_axis(joint.kind.is_rotational(), &joint.axis, &data.placements[i]);
-    }
-    data.regressor.fill(0.0);
-    for i in 0..n {
-        // gravity enters as the base's acceleration −g, seen from body i
-        let g_i = data.placements[i].act_inv_motion(&model.base_placement().act_motion(&gravity));
-        let yb = body_regressor(&data.v[i], &(data.a[i] + g_i));
-        let o_m_i = data.placements[i];
-        for j in 0..=i {
-            let s = o_m_i.act_inv_motion(&data.s_world[j]).to_vector();
-            let row = s.transpose() * yb;
-            for k in 0..10 {
-                data.regressor[(j, 10 * i + k)] = row[k];
+        let li = &data.joint_placements[i];
+        for s in axes[..i].iter_mut() {
+            *s = li.act_inv_motion(s);
+        }
+        axes[i] = motion_subspace(joint);
+        let cols = body_regressor_columns(&data.v[i], &data.a[i]);
+        // Y_b by rows (6 × 10), so that sᵀ Y_b is six multiply-adds of 10-vectors
+        let mut rows = [[0.0; 10]; 6];
+        for (k, c) in cols.iter().enumerate() {
+            for r in 0..3 {
+                rows[r][k] = c.linear[r];
+                rows[3 + r][k] = c.angular[r];
             }
         }
+        for (j, s) in axes[..=i].iter().enumerate() {
+            let sv = [s.linear.x, s.linear.y, s.linear.z, s.angular.x, s.angular.y, s.angular.z];
+            let mut row = [0.0; 10];
+            for (sr, yr) in sv.iter().zip(&rows) {
+                for (x, y) in row.iter_mut().zip(yr) {
+                    *x += sr * y;
+                }
+            }
+            for (k, x) in row.iter().enumerate() {
+                y[(10 * i + k) * n + j] = *x;
+            }
+        }
+        // entries with j > i (joint j after body i) stay the zeros Data::new wrote
     }
     &data.regressor
 }

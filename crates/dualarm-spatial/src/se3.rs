@@ -8,6 +8,7 @@
 use nalgebra::{Matrix3, Matrix4, Vector3};
 
 use crate::motion::{Force, Motion};
+use crate::small::{add, cross, mul, mul_vec, sub, tr_mul_vec};
 
 /// A rigid placement: rotation `R` (orthonormal, det 1) and translation `p`, m.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -44,40 +45,40 @@ impl Se3 {
     /// `aMb · bMc = aMc`.
     #[inline]
     pub fn compose(&self, other: &Se3) -> Se3 {
-        Se3 { rotation: self.rotation * other.rotation, translation: self.rotation * other.translation + self.translation }
+        Se3 { rotation: mul(&self.rotation, &other.rotation), translation: add(&mul_vec(&self.rotation, &other.translation), &self.translation) }
     }
     /// `bMa` from `aMb`: `(Rᵀ, −Rᵀ p)`.
     #[inline]
     pub fn inverse(&self) -> Se3 {
         let rt = self.rotation.transpose();
-        Se3 { rotation: rt, translation: -(rt * self.translation) }
+        Se3 { rotation: rt, translation: -mul_vec(&rt, &self.translation) }
     }
     /// A point of `b` in `a`: `R x + p`.
     #[inline]
     pub fn act_point(&self, x: &Vector3<f64>) -> Vector3<f64> {
-        self.rotation * x + self.translation
+        add(&mul_vec(&self.rotation, x), &self.translation)
     }
     /// A motion given in `b`, expressed in `a`: `ω' = R ω`, `v' = R v + p × ω'`.
     #[inline]
     pub fn act_motion(&self, m: &Motion) -> Motion {
-        let angular = self.rotation * m.angular;
-        Motion { linear: self.rotation * m.linear + self.translation.cross(&angular), angular }
+        let angular = mul_vec(&self.rotation, &m.angular);
+        Motion { linear: add(&mul_vec(&self.rotation, &m.linear), &cross(&self.translation, &angular)), angular }
     }
     /// A motion given in `a`, expressed in `b`: `ω = Rᵀ ω'`, `v = Rᵀ (v' − p × ω')`.
     #[inline]
     pub fn act_inv_motion(&self, m: &Motion) -> Motion {
-        Motion { linear: self.rotation.tr_mul(&(m.linear - self.translation.cross(&m.angular))), angular: self.rotation.tr_mul(&m.angular) }
+        Motion { linear: tr_mul_vec(&self.rotation, &sub(&m.linear, &cross(&self.translation, &m.angular))), angular: tr_mul_vec(&self.rotation, &m.angular) }
     }
     /// A force given in `b`, expressed in `a`: `f' = R f`, `n' = R n + p × f'`.
     #[inline]
     pub fn act_force(&self, f: &Force) -> Force {
-        let linear = self.rotation * f.linear;
-        Force { linear, angular: self.rotation * f.angular + self.translation.cross(&linear) }
+        let linear = mul_vec(&self.rotation, &f.linear);
+        Force { linear, angular: add(&mul_vec(&self.rotation, &f.angular), &cross(&self.translation, &linear)) }
     }
     /// A force given in `a`, expressed in `b`: `f = Rᵀ f'`, `n = Rᵀ (n' − p × f')`.
     #[inline]
     pub fn act_inv_force(&self, f: &Force) -> Force {
-        Force { linear: self.rotation.tr_mul(&f.linear), angular: self.rotation.tr_mul(&(f.angular - self.translation.cross(&f.linear))) }
+        Force { linear: tr_mul_vec(&self.rotation, &f.linear), angular: tr_mul_vec(&self.rotation, &sub(&f.angular, &cross(&self.translation, &f.linear))) }
     }
     /// The 4×4 homogeneous matrix `[[R, p], [0, 1]]`.
     pub fn to_homogeneous(&self) -> Matrix4<f64> {
