@@ -42,6 +42,9 @@ fn allocations_during(f: impl FnOnce()) -> usize {
     ALLOCATIONS.with(Cell::get) - before
 }
 
+/// One algorithm call on the workspace.
+type Call<'a> = &'a dyn Fn(&mut Data);
+
 #[test]
 fn no_algorithm_allocates_after_data_is_built() {
     let model = synthetic(7, 1);
@@ -49,7 +52,7 @@ fn no_algorithm_allocates_after_data_is_built() {
     let mut rng = Rng(2);
     let (q, v, a) = (rng.vector(7, -2.0, 2.0), rng.vector(7, -2.0, 2.0), rng.vector(7, -2.0, 2.0));
     let tip = model.tip_frame();
-    let checks: [(&str, &dyn Fn(&mut Data)); 14] = [
+    let checks: [(&str, Call); 14] = [
         ("forward_kinematics", &|d| forward_kinematics(&model, d, &q)),
         ("forward_kinematics_motion", &|d| forward_kinematics_motion(&model, d, &q, &v, &a)),
         ("update_frame_placements", &|d| update_frame_placements(&model, d)),
