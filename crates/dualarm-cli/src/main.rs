@@ -47,6 +47,8 @@ enum Command {
     Merge(sweep::MergeArgs),
     /// Write a scenario in another program's format: `export mjcf` gives a MuJoCo model.
     Export(commands::export::ExportArgs),
+    /// Inspect a URDF arm: joints, limits, masses, the tip frame, and at --q the tip placement, M(q) and g(q).
+    Robot(commands::robot::RobotArgs),
 }
 
 fn main() -> ExitCode {
@@ -60,6 +62,7 @@ fn main() -> ExitCode {
         Command::Sweep(a) => sweep::execute(a),
         Command::Merge(a) => sweep::execute_merge(a),
         Command::Export(a) => commands::export::execute(a),
+        Command::Robot(a) => commands::robot::execute(a),
     };
     let result = result.and_then(|code| output::flush_stdout().map(|()| code).map_err(error::CliError::from));
     match result {

@@ -5,4 +5,5 @@ pub mod check;
 pub mod compare;
 pub mod export;
 pub mod keys;
+pub mod robot;
 pub mod run;
