@@ -104,7 +104,7 @@ mod dynibo_peer {
             worst[3] = worst[3].max(rel(&jac, &swapped));
         }
         println!(
-            "dynibo vs ours, 1000 random states: RNEA {:.1e}, mass matrix {:.1e}, ABA {:.1e}, Jacobian {:.1e} (max relative difference)",
+            "dynibo vs ours (same gravity), 1000 random states: RNEA {:.1e}, mass matrix {:.1e}, ABA {:.1e}, Jacobian {:.1e} (max relative difference)",
             worst[0], worst[1], worst[2], worst[3]
         );
         let mut g = c.benchmark_group("panda");
