@@ -45,7 +45,7 @@ fn the_library_writers_folder_equals_the_clis_run_byte_for_byte_and_report_accep
     let lib = dir.join("lib");
     let mut ex = scenario.build().unwrap();
     // the experiment's scenario holds the step the run takes, as the CLI writes it
-    let mut writer = dualarm_io::run_folder::RunWriter::create(&lib, &ex.scenario, false).unwrap();
+    let mut writer = dualarm_io::run_folder::RunWriter::create(&lib, &ex, false).unwrap();
     let result = ex.run(&mut writer);
     let outcome = writer.finish(&result, 0.0).unwrap().commit().unwrap();
     assert_eq!(outcome.dir, lib);

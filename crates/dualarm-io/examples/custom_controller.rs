@@ -34,6 +34,9 @@ impl<C: Controller> Controller for Saturated<C> {
         out.tau = out.tau.map(|tau| tau.clamp(-self.limit, self.limit));
         out
     }
+    fn project_state(&self, state: &mut [f64]) {
+        self.inner.project_state(state)
+    }
     fn weight_norm(&self, state: &[f64]) -> f64 {
         self.inner.weight_norm(state)
     }
@@ -48,10 +51,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let scenario = dualarm_io::scenario::from_toml_str("name = \"saturated\"\n", None)?;
     let ex = scenario.build()?;
     // the scenario's plant and path, the paper's controller inside the saturation
-    let mut system = ClosedLoop::new(ex.system.plant, Saturated { inner: ex.system.controller, limit: tau_max }, ex.system.trajectory);
-    let mut x = ex.x0.clone();
+    let mut system = ClosedLoop::new(ex.system.plant.clone(), Saturated { inner: ex.system.controller.clone(), limit: tau_max }, ex.system.trajectory);
+    let mut x = system.initial_state(&ex.start_pose())?;
 
-    let mut writer = RunWriter::create(&dir, &scenario, true)?.with_controller_name(&format!("paper, |tau| <= {tau_max} N m"));
+    // the folder of the experiment the loop came from: its resolved scenario, its planned steps
+    let mut writer = RunWriter::create(&dir, &ex, true)?.with_controller_name(&format!("paper, |tau| <= {tau_max} N m"));
     let start = std::time::Instant::now();
     let result = simulate(&mut system, &mut x, 0.0, ex.dt, ex.steps, &mut writer);
     let run = writer.finish(&result, start.elapsed().as_secs_f64())?.commit()?;

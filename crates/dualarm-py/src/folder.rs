@@ -10,7 +10,9 @@ use crate::run::Outcome;
 
 /// Writes the run folder of `o` at `dir` (replacing a folder already there).
 pub fn write(dir: &Path, o: &Outcome) -> Result<(), OutputError> {
-    let mut w = RunWriter::create(dir, &o.scenario, true)?.with_controller_name(&o.controller);
+    // the outcome's scenario built once more (it ran, so it builds): the writer takes the experiment
+    let ex = o.scenario.build().map_err(|e| OutputError { path: dir.to_path_buf(), source: std::io::Error::other(e.to_string()) })?;
+    let mut w = RunWriter::create(dir, &ex, true)?.with_controller_name(&o.controller);
     for s in &o.samples {
         w.record(s);
     }

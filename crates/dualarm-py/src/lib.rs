@@ -51,7 +51,7 @@ fn export_mjcf(
 /// The columns of ``timeseries.csv``, in order (the keys of ``Run.timeseries``).
 #[pyfunction]
 fn columns() -> Vec<&'static str> {
-    dualarm::record::COLUMNS.to_vec()
+    dualarm::record::column_names().collect()
 }
 
 #[pymodule]

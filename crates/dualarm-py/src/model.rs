@@ -63,7 +63,7 @@ impl PyModel {
     /// The contact points' poses (x, y, φ_i = θ + α_i) on the object at pose ``z``, 2 × 3 (m, rad).
     fn contact_poses<'py>(&self, py: Python<'py>, z: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let z = Vector3::from(fixed::<3>(z, "z")?);
-        let t: Vec<f64> = (0..2).flat_map(|i| self.model.grasp.tip_pose(i, &z).iter().copied().collect::<Vec<_>>()).collect();
+        let t: Vec<f64> = (0..2).flat_map(|i| self.model.grasp.tip_pose(i, &z, dualarm::linalg::SinCos::of(z.z)).iter().copied().collect::<Vec<_>>()).collect();
         Ok(array(py, &t).reshape((2, 3))?.into_any())
     }
 

@@ -134,9 +134,9 @@ pub fn summary_dict<'py>(py: Python<'py>, o: &Outcome) -> PyResult<Bound<'py, Py
 /// The time series as a dict of numpy arrays, one per column.
 pub fn timeseries_dict<'py>(py: Python<'py>, samples: &[Sample]) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    for (k, name) in COLUMNS.iter().enumerate() {
+    for (k, c) in COLUMNS.iter().enumerate() {
         let col: Vec<f64> = samples.iter().map(|s| s.0[k]).collect();
-        d.set_item(*name, PyArray1::from_vec(py, col))?;
+        d.set_item(c.name, PyArray1::from_vec(py, col))?;
     }
     Ok(d)
 }
@@ -160,7 +160,7 @@ impl PyRun {
     /// The time series as a pandas DataFrame (raises ImportError without pandas).
     fn to_pandas<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let pandas = py.import("pandas")?;
-        let columns: Vec<&str> = COLUMNS.to_vec();
+        let columns: Vec<&str> = dualarm::record::column_names().collect();
         let kwargs = PyDict::new(py);
         kwargs.set_item("columns", columns)?;
         pandas.getattr("DataFrame")?.call((self.timeseries(py)?,), Some(&kwargs))

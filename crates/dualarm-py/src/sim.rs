@@ -7,10 +7,10 @@
 use dualarm::closed_loop::StepOutputs;
 use dualarm::control::ControlOutputs;
 use dualarm::experiment::AnyPlant;
-use dualarm::plant::Plant as _;
 use dualarm::record::{Sample, Summary};
 use dualarm::sim::sampled::{Observation, PlantStepper};
 use dualarm::trajectory::Path;
+use dualarm::GraspKinematics;
 use dualarm::SimError;
 use nalgebra::Vector6;
 use numpy::PyArrayMethods;
@@ -56,7 +56,7 @@ impl PySim {
         let d = PyDict::new(py);
         let q: Vec<f64> = o.q.iter().flat_map(|v| v.iter().copied()).collect();
         let q_dot: Vec<f64> = o.q_dot.iter().flat_map(|v| v.iter().copied()).collect();
-        let w: Vec<f64> = o.wrench.iter().flat_map(|w| [w.f, w.lambda, w.mu]).collect();
+        let w: Vec<f64> = o.wrench.iter().flat_map(|w| [w.f, w.lambda, w.n]).collect();
         let r = self.trajectory.at(o.t);
         d.set_item("t", o.t)?;
         d.set_item("q", array(py, &q))?;
@@ -76,12 +76,12 @@ impl PySim {
     /// The sample at `t_now` under the last held τ (the end of the periods so far).
     fn end_sample(&mut self) -> PyResult<Sample> {
         let t = self.t();
-        let kin = self.stepper.plant().measure(t, &self.x).map_err(simulation_error)?;
+        let kin = GraspKinematics::measured(self.stepper.plant(), t, &self.x).map_err(simulation_error)?;
         let reference = self.trajectory.at(t);
         let tau = self.last_tau;
         let plant = *self.stepper.outputs_at(t, &self.x, &tau).map_err(simulation_error)?;
-        let control = ControlOutputs { tau, ..Default::default() };
-        Ok(Sample::from_outputs(&StepOutputs { t, kin, reference, control, plant }, 0.0))
+        let control = ControlOutputs::torque_only(tau);
+        Ok(Sample::from_outputs(&StepOutputs { t, kin, reference, control, plant }, f64::NAN))
     }
 }
 
@@ -136,7 +136,7 @@ impl PySim {
         }
         let tau = Vector6::from(fixed::<6>(tau, "tau")?);
         let t = self.t();
-        let kin = match self.stepper.plant().measure(t, &self.x) {
+        let kin = match GraspKinematics::measured(self.stepper.plant(), t, &self.x) {
             Ok(k) => k,
             Err(e) => {
                 self.error = Some(e.clone());
@@ -149,9 +149,9 @@ impl PySim {
         // t_{k+1} = (k + 1) T exactly, as the library's loop counts time
         let t_next = (self.k + 1) as f64 * stepper.period();
         let result = py.detach(|| stepper.advance(t, x, &tau).and_then(|()| stepper.observe(t_next, x, &tau)));
-        let control = ControlOutputs { tau, ..Default::default() };
+        let control = ControlOutputs::torque_only(tau);
         let outputs = StepOutputs { t, kin, reference, control, plant: *self.stepper.start_outputs() };
-        self.samples.push(Sample::from_outputs(&outputs, 0.0));
+        self.samples.push(Sample::from_outputs(&outputs, f64::NAN));
         match result {
             Ok(o) => {
                 self.k += 1;

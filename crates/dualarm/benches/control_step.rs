@@ -2,12 +2,12 @@
 //! reference scenario's `paper` controller, which writes the rates of all 300
 //! weights) at a state on the reference path (issue 16's fourth row, goal
 //! ≤ 100 ns); and the same evaluation as the continuous loop's RK4 makes it,
-//! at a stage with the weights in factored form (`Controller::control_factored`).
+//! at a stage with the weights in factored form (`AdaptiveController::control_factored`).
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use dualarm::control::adaptive::FactoredStages;
 use dualarm::control::Controller;
-use dualarm::plant::Plant;
-use dualarm::sim::Stage;
+use dualarm::experiment::AnyController;
 use std::hint::black_box;
 
 mod common;
@@ -16,7 +16,7 @@ fn bench(c: &mut Criterion<common::Clock>) {
     let (ex, x) = common::reference_state();
     let mut sys = ex.system.clone();
     let np = sys.plant_dim();
-    let kin = sys.plant.measure(common::T_STATE, &x[..np]).unwrap();
+    let kin = dualarm::GraspKinematics::measured(&sys.plant, common::T_STATE, &x[..np]).unwrap();
     let r = sys.trajectory.at(common::T_STATE);
     let xc = x[np..].to_vec();
     let mut dstate = vec![0.0; xc.len()];
@@ -26,17 +26,12 @@ fn bench(c: &mut Criterion<common::Clock>) {
             black_box(out)
         })
     });
-    sys.controller.control_factored(common::T_STATE, &kin, &r, &xc, &mut dstate, Stage { index: 0, shift: 0.0 });
+    let AnyController::Adaptive(adaptive) = &mut sys.controller else { panic!("the reference controller is the adaptive one") };
+    let mut stages = FactoredStages::new(adaptive.network().map_or(0, |n| n.nodes()));
+    adaptive.control_factored(&kin, &r, &xc, &mut dstate, &mut stages, 0, 0.0);
     c.bench_function("control_step/paper_factored_stage", |b| {
         b.iter(|| {
-            let out = sys.controller.control_factored(
-                black_box(common::T_STATE),
-                black_box(&kin),
-                black_box(&r),
-                black_box(&xc),
-                &mut dstate,
-                Stage { index: 1, shift: 5e-4 },
-            );
+            let out = adaptive.control_factored(black_box(&kin), black_box(&r), black_box(&xc), &mut dstate, &mut stages, 1, 5e-4);
             black_box(out)
         })
     });

@@ -9,7 +9,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use dualarm::control::grasp_force_optimization::{optimal_internal_wrench, PadCones};
 use dualarm::control::squeeze::Squeeze;
 use dualarm::control::Controller;
-use dualarm::plant::{ContactWrench, Plant};
+use dualarm::plant::ContactWrench;
 use dualarm::scenario::PlantKind;
 use dualarm::sim::rk4::Rk4;
 use dualarm::Scenario;
@@ -18,7 +18,7 @@ use std::hint::black_box;
 mod common;
 
 fn bench(c: &mut Criterion<common::Clock>) {
-    let p = [ContactWrench { f: 3.0, lambda: -6.2, mu: 1.4 }, ContactWrench { f: -2.0, lambda: -3.6, mu: -1.1 }];
+    let p = [ContactWrench { f: 3.0, lambda: -6.2, n: 1.4 }, ContactWrench { f: -2.0, lambda: -3.6, n: -1.1 }];
     let mut cones = PadCones {
         friction_slope: 0.8,
         moment_slope: 0.04,
@@ -45,7 +45,7 @@ fn bench(c: &mut Criterion<common::Clock>) {
     }
     let t = 0.2;
     let np = sys.plant_dim();
-    let kin = sys.plant.measure(t, &x[..np]).unwrap();
+    let kin = dualarm::GraspKinematics::measured(&sys.plant, t, &x[..np]).unwrap();
     let r = sys.trajectory.at(t);
     let xc = x[np..].to_vec();
     let mut dstate = vec![0.0; xc.len()];

@@ -8,7 +8,7 @@ use crate::error::SimError;
 use crate::model::GraspKinematics;
 use crate::plant::stiff::StiffSolve;
 use crate::plant::{Plant, PlantOutputs};
-use crate::sim::{Stage, System};
+use crate::sim::{LinearlyImplicit, System};
 use crate::trajectory::{Path, Reference};
 
 /// Everything computed at the last evaluation of the closed loop.
@@ -66,9 +66,7 @@ impl<P: Plant, C: Controller> ClosedLoop<P, C> {
     }
 
     /// The outputs of the last evaluation (None before the first, and after a
-    /// failed one). On the rigid grasp the joint angles `kin.q` (and the link
-    /// angles φ) are NaN until [`System::complete_outputs`] fills them: the
-    /// integrators do so before an observer sees a step.
+    /// failed one).
     pub fn outputs(&self) -> Option<&StepOutputs> {
         self.last_valid.then_some(&self.last)
     }
@@ -82,34 +80,32 @@ impl<P: Plant, C: Controller> ClosedLoop<P, C> {
 }
 
 impl<P: Plant, C: Controller> ClosedLoop<P, C> {
-    /// One evaluation: measure, reference, control (at RK4 stage `factored`
-    /// with the weights in factored form, if given), then the plant.
-    fn evaluate(&mut self, t: f64, x: &[f64], dxdt: &mut [f64], factored: Option<Stage>) -> Result<(), SimError> {
+    /// One evaluation: measure, reference, `control` (the controller's law at
+    /// this evaluation: [`Controller::control`], or a stepper's own form of
+    /// it), then the plant. Returns whether the object is held; when it is not,
+    /// the controller, which sees the object's pose, lets go (τ = 0) and stops
+    /// adapting (its rates zero), and the run goes on with the arms limp and the
+    /// object falling; its outputs stay in the record.
+    pub fn evaluate_with<F>(&mut self, t: f64, x: &[f64], dxdt: &mut [f64], control: F) -> Result<bool, SimError>
+    where
+        F: FnOnce(&mut C, &GraspKinematics, &Reference, &[f64], &mut [f64]) -> ControlOutputs,
+    {
         let (xp, xc) = x.split_at(self.plant_dim);
         let (dxp, dxc) = dxdt.split_at_mut(self.plant_dim);
         self.last_valid = false;
         let out = &mut self.last;
         out.t = t;
-        let held = self.plant.measure_holding_into(t, xp, &mut out.kin)?;
+        let held = self.plant.measure(t, xp, &mut out.kin)?;
         out.reference = self.trajectory.at(t);
-        out.control = match factored {
-            None => self.controller.control(t, &out.kin, &out.reference, xc, dxc),
-            Some(stage) => self.controller.control_factored(t, &out.kin, &out.reference, xc, dxc, stage),
-        };
+        out.control = control(&mut self.controller, &out.kin, &out.reference, xc, dxc);
         if !held {
-            // The object has left the pads: the controller, which sees the object's
-            // pose, lets go (τ = 0) and stops adapting, and the run goes on with the
-            // arms limp and the object falling. Its outputs stay in the record.
             out.control.tau = nalgebra::Vector6::zeros();
             dxc.fill(0.0);
-            if let Some(stage) = factored {
-                self.controller.zero_stage_rate(stage.index);
-            }
         }
         out.plant = PlantOutputs::default();
         self.plant.derivative(t, xp, &out.kin, &out.control.tau, dxp, &mut out.plant)?;
         self.last_valid = true;
-        Ok(())
+        Ok(held)
     }
 }
 
@@ -119,26 +115,13 @@ impl<P: Plant, C: Controller> System for ClosedLoop<P, C> {
     }
 
     fn derivative(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), SimError> {
-        self.evaluate(t, x, dxdt, None)
+        self.evaluate_with(t, x, dxdt, |c, kin, r, xc, dxc| c.control(t, kin, r, xc, dxc)).map(drop)
     }
+}
 
-    /// Ŵ, when the controller's weight rate is rank one
-    /// ([`Controller::weights_rank_one`]).
-    fn factored_block(&self) -> Option<core::ops::Range<usize>> {
-        let nw = self.controller.weight_count();
-        (nw > 0 && self.controller.weights_rank_one()).then(|| self.plant_dim..self.plant_dim + nw)
-    }
-
-    fn derivative_factored(&mut self, t: f64, x: &[f64], dxdt: &mut [f64], stage: Stage) -> Result<(), SimError> {
-        self.evaluate(t, x, dxdt, Some(stage))
-    }
-
-    fn advance_factored(&mut self, block: &mut [f64], dt: f64) {
-        self.controller.advance_weights(block, dt);
-    }
-
-    /// J holds the plant's stiff forces only ([`Plant::stiff_forces`]); the
-    /// controller's states and its feedback are treated explicitly.
+/// J holds the plant's stiff forces only ([`Plant::stiff_forces`]); the
+/// controller's states and its feedback are treated explicitly.
+impl<P: Plant, C: Controller> LinearlyImplicit for ClosedLoop<P, C> {
     fn prepare_implicit(&mut self, _t: f64, x: &[f64], g: f64) -> Result<(), SimError> {
         self.stiff = self.plant.stiff_forces(&x[..self.plant_dim]).and_then(|f| f.factorise(g));
         Ok(())
@@ -147,12 +130,6 @@ impl<P: Plant, C: Controller> System for ClosedLoop<P, C> {
     fn solve_implicit(&self, f: &mut [f64]) {
         if let Some(s) = &self.stiff {
             s.solve(&mut f[..self.plant_dim]);
-        }
-    }
-
-    fn complete_outputs(&mut self, _t: f64, x: &[f64]) {
-        if self.last_valid {
-            self.plant.record_joint_angles(&x[..self.plant_dim], &mut self.last.kin);
         }
     }
 }

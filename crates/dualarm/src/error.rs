@@ -114,6 +114,10 @@ pub enum PoseError {
     /// A state or input is not finite.
     #[error("non-finite value in {what}")]
     NonFinite { what: &'static str },
+    /// A state vector whose length is not the system's (an initial state made
+    /// for another controller or plant).
+    #[error("the state has {got} entries, the system {expected}: build the initial state from the system that runs (ClosedLoop::initial_state)")]
+    StateLength { expected: usize, got: usize },
 }
 
 /// A run stopped by a numerical failure: when and why.

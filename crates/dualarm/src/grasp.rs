@@ -3,7 +3,8 @@
 //! Contact i sits at `r_i = (−1)^i (L/2) u + Y_i n` from the object's centre,
 //! `u = (cos θ, sin θ)`, `n = (−sin θ, cos θ)`; arm 1 (index 0) on the left
 //! face. The force on the object from contact i is `−(−1)^i f_i u − λ_i n`, so
-//! `f_i > 0` presses into the object.
+//! `f_i > 0` presses into the object. Every map of θ takes its sine and cosine
+//! ([`SinCos`], computed once per state: `SinCos::of(θ)`).
 
 use nalgebra::{Matrix3, Matrix3x4, Matrix4x3, SMatrix, Vector2, Vector3};
 
@@ -43,73 +44,50 @@ impl Grasp {
     /// sin and cos of the tip's absolute angle `φ_i = θ + α_i` from θ's, by the
     /// addition formulas with α_i's sine and cosine computed once (eq. 1's tip orientation).
     #[inline]
-    pub fn tip_angle_sc(&self, idx: usize, theta: SinCos) -> SinCos {
+    pub fn tip_angle(&self, idx: usize, theta: SinCos) -> SinCos {
         let (alpha, rot) = self.tip_rotations[idx];
         let rot = if alpha == self.tip_angles[idx] { rot } else { SinCos::of(self.tip_angles[idx]) };
         SinCos { sin: theta.sin * rot.cos + theta.cos * rot.sin, cos: theta.cos * rot.cos - theta.sin * rot.sin }
     }
 
-    /// Contact offset `r_i(θ)` from the object's centre, world frame, m (eq. 1).
-    pub fn contact_offset(&self, idx: usize, theta: f64) -> Vector2<f64> {
-        self.contact_offset_sc(idx, SinCos::of(theta))
-    }
-
-    /// [`Grasp::contact_offset`] from θ's sine and cosine.
+    /// Contact offset `r_i(θ)` from the object's centre, world frame, m (eq. 1),
+    /// for θ with sine and cosine `theta`.
     #[inline]
-    pub fn contact_offset_sc(&self, idx: usize, theta: SinCos) -> Vector2<f64> {
+    pub fn contact_offset(&self, idx: usize, theta: SinCos) -> Vector2<f64> {
         let (s, c) = (theta.sin, theta.cos);
         let u = Vector2::new(c, s);
         let n = Vector2::new(-s, c);
         side_sign(idx) * self.half_width * u + self.offsets[idx] * n
     }
 
-    /// Tip pose `(x, y, φ)` of arm `idx` when the object is at `z = (x, y, θ)`.
-    pub fn tip_pose(&self, idx: usize, z: &Vector3<f64>) -> Vector3<f64> {
-        self.tip_pose_sc(idx, z, SinCos::of(z.z))
-    }
-
-    /// [`Grasp::tip_pose`] with θ's sine and cosine given.
+    /// Tip pose `(x, y, φ)` of arm `idx` when the object is at `z = (x, y, θ)`
+    /// (θ's sine and cosine `theta`).
     #[inline]
-    pub fn tip_pose_sc(&self, idx: usize, z: &Vector3<f64>, theta: SinCos) -> Vector3<f64> {
-        let r = self.contact_offset_sc(idx, theta);
+    pub fn tip_pose(&self, idx: usize, z: &Vector3<f64>, theta: SinCos) -> Vector3<f64> {
+        let r = self.contact_offset(idx, theta);
         Vector3::new(z.x + r.x, z.y + r.y, z.z + self.tip_angles[idx])
     }
 
     /// `G_i = [[1, 0, −r_iy], [0, 1, r_ix], [0, 0, 1]]`: the tip twist is `G_i ż`,
     /// and `G_iᵀ w_i` is contact i's wrench about the object's centre.
-    pub fn contact_map(&self, idx: usize, theta: f64) -> Matrix3<f64> {
-        self.contact_map_sc(idx, SinCos::of(theta))
-    }
-
-    /// [`Grasp::contact_map`] from θ's sine and cosine.
     #[inline]
-    pub fn contact_map_sc(&self, idx: usize, theta: SinCos) -> Matrix3<f64> {
-        let r = self.contact_offset_sc(idx, theta);
+    pub fn contact_map(&self, idx: usize, theta: SinCos) -> Matrix3<f64> {
+        let r = self.contact_offset(idx, theta);
         Matrix3::new(1.0, 0.0, -r.y, 0.0, 1.0, r.x, 0.0, 0.0, 1.0)
     }
 
     /// `Ġ_i`: with `ṙ_i = θ̇ (−r_iy, r_ix)`, `Ġ_i = [[0, 0, −θ̇ r_ix], [0, 0, −θ̇ r_iy], [0, 0, 0]]`.
-    pub fn contact_map_dot(&self, idx: usize, theta: f64, theta_dot: f64) -> Matrix3<f64> {
-        self.contact_map_dot_sc(idx, SinCos::of(theta), theta_dot)
-    }
-
-    /// [`Grasp::contact_map_dot`] from θ's sine and cosine.
     #[inline]
-    pub fn contact_map_dot_sc(&self, idx: usize, theta: SinCos, theta_dot: f64) -> Matrix3<f64> {
-        let r = self.contact_offset_sc(idx, theta);
+    pub fn contact_map_dot(&self, idx: usize, theta: SinCos, theta_dot: f64) -> Matrix3<f64> {
+        let r = self.contact_offset(idx, theta);
         Matrix3::new(0.0, 0.0, -theta_dot * r.x, 0.0, 0.0, -theta_dot * r.y, 0.0, 0.0, 0.0)
     }
 
     /// The paper's grasp matrix E (3×4, eq. 4): `F_z = E F`, `F = (f1, λ1, f2, λ2)`.
     /// Columns f1: (cos θ, sin θ, −Y1); λ1: (sin θ, −cos θ, L/2);
     /// f2: (−cos θ, −sin θ, Y2); λ2: (sin θ, −cos θ, −L/2).
-    pub fn grasp_matrix(&self, theta: f64) -> Matrix3x4<f64> {
-        self.grasp_matrix_sc(SinCos::of(theta))
-    }
-
-    /// [`Grasp::grasp_matrix`] from θ's sine and cosine.
     #[inline]
-    pub fn grasp_matrix_sc(&self, theta: SinCos) -> Matrix3x4<f64> {
+    pub fn grasp_matrix(&self, theta: SinCos) -> Matrix3x4<f64> {
         let (s, c) = (theta.sin, theta.cos);
         let h = self.half_width;
         let [y1, y2] = self.offsets;
@@ -117,13 +95,8 @@ impl Grasp {
     }
 
     /// Minimum-norm distribution `F = E⁺ F_z`, with `E⁺ = Eᵀ (E Eᵀ)⁻¹` (eq. 7).
-    pub fn grasp_matrix_pinv(&self, theta: f64) -> Matrix4x3<f64> {
-        self.grasp_matrix_pinv_sc(SinCos::of(theta))
-    }
-
-    /// [`Grasp::grasp_matrix_pinv`] from θ's sine and cosine.
-    pub fn grasp_matrix_pinv_sc(&self, theta: SinCos) -> Matrix4x3<f64> {
-        let e = self.grasp_matrix_sc(theta);
+    pub fn grasp_matrix_pinv(&self, theta: SinCos) -> Matrix4x3<f64> {
+        let e = self.grasp_matrix(theta);
         let eet = e * e.transpose();
         // E Eᵀ is 3×3 SPD whenever the contacts are distinct; the inverse exists.
         let inv = crate::linalg::inverse3(&eet).unwrap_or_else(Matrix3::zeros);
@@ -145,12 +118,7 @@ impl Grasp {
 
     /// The paper's `J_Bᵀ` (6×4, eq. 5) from the tip Jacobians: column f1 =
     /// (J_01ᵀ u; 0), λ1 = (−J_01ᵀ n; 0), f2 = (0; −J_02ᵀ u), λ2 = (0; −J_02ᵀ n).
-    pub fn force_jacobian_t(&self, theta: f64, j: &[Matrix3<f64>; 2]) -> SMatrix<f64, 6, 4> {
-        self.force_jacobian_t_sc(SinCos::of(theta), j)
-    }
-
-    /// [`Grasp::force_jacobian_t`] from θ's sine and cosine.
-    pub fn force_jacobian_t_sc(&self, theta: SinCos, j: &[Matrix3<f64>; 2]) -> SMatrix<f64, 6, 4> {
+    pub fn force_jacobian_t(&self, theta: SinCos, j: &[Matrix3<f64>; 2]) -> SMatrix<f64, 6, 4> {
         let (s, c) = (theta.sin, theta.cos);
         let mut jb = SMatrix::<f64, 6, 4>::zeros();
         for k in 0..3 {

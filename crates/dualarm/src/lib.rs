@@ -54,14 +54,21 @@
 //!         out.tau = out.tau.map(|tau| tau.clamp(-self.limit, self.limit));
 //!         out
 //!     }
+//!     fn project_state(&self, state: &mut [f64]) {
+//!         self.inner.project_state(state)
+//!     }
+//!     fn weight_norm(&self, state: &[f64]) -> f64 {
+//!         self.inner.weight_norm(state)
+//!     }
 //! }
 //!
 //! let mut scenario = Scenario::default();
 //! scenario.sim.duration = 0.2;
 //! let ex = scenario.build()?;
 //! // the scenario's plant and path, its controller inside the saturation
+//! let z0 = ex.start_pose();
 //! let mut system = ClosedLoop::new(ex.system.plant, Saturated { inner: ex.system.controller, limit: 100.0 }, ex.system.trajectory);
-//! let mut x = ex.x0.clone();
+//! let mut x = system.initial_state(&z0)?; // this loop's own state vector
 //! let mut summary = Summary::start();
 //! simulate(&mut system, &mut x, 0.0, ex.dt, ex.steps, &mut summary)?;
 //! let s = summary.finish();
@@ -79,7 +86,7 @@
 //!
 //! | paper | meaning | code |
 //! |---|---|---|
-//! | q_i, q̇_i | joint angles / rates of arm i | `GraspKinematics::q`, `::q_dot` |
+//! | q_i, q̇_i | joint angles / rates of arm i | `GraspKinematics::q()`, `::q_dot` |
 //! | z = (x, y, θ), ż | object pose / velocity | `GraspKinematics::z`, `::z_dot` |
 //! | z_d, ż_d, z̈_d | planned path | [`trajectory::Reference`] `z`, `z_dot`, `z_ddot` |
 //! | H_i, C_i, G_i | arm mass matrix, Coriolis matrix, gravity | [`arm::Arm::mass_matrix`], `coriolis_matrix`, `gravity_torque` |
@@ -87,11 +94,12 @@
 //! | H_z, g_z | object mass matrix, gravity wrench | [`object::Object::mass_matrix`], `gravity_wrench` |
 //! | r_i, Y_i, α_i, L | contact offset, its n-component, tip angle, width | [`grasp::Grasp`] |
 //! | G_i, Ġ_i | twist map of contact i | [`grasp::Grasp::contact_map`], `contact_map_dot` |
+//! | sin θ, cos θ | the object angle's sine and cosine, computed once per state | `GraspKinematics::theta_sin_cos`, [`linalg::SinCos`] |
 //! | A_i, Ȧ_i (A = [A_1; A_2]) | `q̇_i = A_i ż` | `GraspKinematics::a`, `::a_dot` |
 //! | E, E⁺ | grasp matrix (3×4), pseudo-inverse | [`grasp::Grasp::grasp_matrix`], `grasp_matrix_pinv` |
 //! | J_Bᵀ | contact-force Jacobian (6×4) | [`grasp::Grasp::force_jacobian_t`] |
-//! | F = (f1, λ1, f2, λ2), μ_i | contact forces (and moments) | [`plant::ContactWrench`] |
-//! | e, ė, s = ė + Λe | tracking errors | [`control::TrackingError`] |
+//! | F = (f1, λ1, f2, λ2), n_i | contact forces (and moments) | [`plant::ContactWrench`] `f`, `lambda`, `n` |
+//! | e, ė, s = ė + Λe | tracking errors | [`control::TrackingError`] `e`, `e_dot`, `s` |
 //! | ξ = A s | joint-space error | [`control::joint_error`] |
 //! | f0 | nominal part of eq. (14) | [`control::nominal::nominal_torque`] |
 //! | K_s, Λ, γ, Γ₀ | gains | [`control::Gains`] `ks`, `lambda`, `gamma`, `gamma0` |

@@ -4,7 +4,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::arm::{Arm, LinkAngles};
+use crate::arm::{Arm, LinkTrig};
 use crate::error::{ArmId, ParamError, PoseError};
 use crate::grasp::Grasp;
 use crate::linalg::SinCos;
@@ -70,38 +70,23 @@ impl DualArm {
     }
 
     /// Joint angles of arm `idx` that put its tip at `tip = (x, y, φ)`, on its
-    /// elbow branch. Closed form: the wrist `w = p − l_3 u(φ)` is reached by
-    /// the first two links (law of cosines), then `q_3 = φ − q_1 − q_2`.
+    /// elbow branch ([`DualArm::arm_ik`]).
     pub fn inverse_kinematics(&self, idx: usize, tip: &Vector3<f64>) -> Result<Vector3<f64>, PoseError> {
-        Ok(self.inverse_kinematics_angles(idx, tip)?.q)
+        Ok(self.arm_ik(idx, tip, SinCos::of(tip.z))?.q())
     }
 
-    /// [`DualArm::inverse_kinematics`] with the link angles' cosines and sines,
-    /// found without further trigonometric calls: with `c_2 = cos q_2`,
-    /// `s_2 = ±√((1 − c_2)(1 + c_2))`, `k = (l_1 + l_2 c_2, l_2 s_2)` and
-    /// `q_1 = atan2(w) − atan2(k)`, where `|k|² = |w|²` (law of cosines),
+    /// The inverse kinematics of arm `idx` for its tip at `tip = (x, y, φ)`
+    /// whose angle φ has sine and cosine `tip_angle`, on its elbow branch, in
+    /// closed form: the wrist `w = p − l_3 u(φ)` is reached by the first two
+    /// links (law of cosines), `q_3 = φ − q_1 − q_2`. The link angles'
+    /// cosines and sines come without further trigonometric calls: with
+    /// `c_2 = cos q_2`, `s_2 = ±√((1 − c_2)(1 + c_2))`, `k = (l_1 + l_2 c_2, l_2 s_2)`
+    /// and `q_1 = atan2(w) − atan2(k)`, where `|k|² = |w|²`,
     /// `cos q_1 = (w_x k_x + w_y k_y) / |w|²`, `sin q_1 = (w_y k_x − w_x k_y) / |w|²`;
-    /// `φ_2 = q_1 + q_2` by the addition formulas; `φ_3 = φ` from the tip's own `sin_cos`.
-    pub fn inverse_kinematics_angles(&self, idx: usize, tip: &Vector3<f64>) -> Result<LinkAngles<3>, PoseError> {
-        self.inverse_kinematics_angles_sc(idx, tip, SinCos::of(tip.z))
-    }
-
-    /// [`DualArm::inverse_kinematics_angles`] with the tip angle's sine and cosine given.
+    /// `φ_2 = q_1 + q_2` by the addition formulas; `φ_3 = φ`. The angles
+    /// themselves ([`ArmIk::q`]: four `atan2`/`acos`) only when asked.
     #[inline]
-    fn inverse_kinematics_angles_sc(&self, idx: usize, tip: &Vector3<f64>, tip_angle: SinCos) -> Result<LinkAngles<3>, PoseError> {
-        let ik = self.inverse_kinematics_trig_sc(idx, tip, tip_angle)?;
-        let arm = &self.arms[idx];
-        let q1 = ik.wy.atan2(ik.wx) - ik.ky.atan2(ik.kx);
-        let q2 = self.elbows[idx].sign() * ik.cos_q2.acos();
-        let q = Vector3::new(q1, q2, tip.z - q1 - q2);
-        Ok(LinkAngles { q, phi: arm.absolute_angles(&q), ..ik.angles })
-    }
-
-    /// The trigonometric part of the inverse kinematics: the link angles'
-    /// cosines and sines, without the angles themselves (`q` and `φ` NaN),
-    /// which cost four `atan2`/`acos` calls and which the dynamics never read.
-    #[inline]
-    fn inverse_kinematics_trig_sc(&self, idx: usize, tip: &Vector3<f64>, tip_angle: SinCos) -> Result<IkTrig, PoseError> {
+    pub fn arm_ik(&self, idx: usize, tip: &Vector3<f64>, tip_angle: SinCos) -> Result<ArmIk, PoseError> {
         let arm = &self.arms[idx];
         let l = arm.links();
         let (l1, l2, l3) = (l[0].length, l[1].length, l[2].length);
@@ -122,52 +107,59 @@ impl DualArm {
         let (cos_q1, sin_q1) = ((wx * kx + wy * ky) / d2, (wy * kx - wx * ky) / d2);
         let cos = Vector3::new(cos_q1, cos_q1 * cos_q2 - sin_q1 * sin_q2, c);
         let sin = Vector3::new(sin_q1, sin_q1 * cos_q2 + cos_q1 * sin_q2, s);
-        let nan = Vector3::repeat(f64::NAN);
-        Ok(IkTrig { angles: LinkAngles { q: nan, phi: nan, cos, sin }, wx, wy, kx, ky, cos_q2 })
+        Ok(ArmIk { trig: LinkTrig { cos, sin }, wx, wy, kx, ky, cos_q2, sign, tip_angle: tip.z })
     }
 
     /// Joint angles of both arms for the object pose `z`, rigid grasp.
     pub fn joint_angles(&self, z: &Vector3<f64>) -> Result<[Vector3<f64>; 2], PoseError> {
-        let [a, b] = self.link_angles(z, SinCos::of(z.z))?;
-        Ok([a.q, b.q])
+        let [a, b] = self.grasp_ik(z, SinCos::of(z.z))?;
+        Ok([a.q(), b.q()])
     }
 
-    /// [`DualArm::joint_angles`] with the link angles' cosines and sines, for
-    /// the object pose `z` whose θ has sine and cosine `theta` (the tips'
-    /// `φ_i = θ + α_i` by [`Grasp::tip_angle_sc`], no further `sin_cos`).
+    /// Both arms' inverse kinematics ([`DualArm::arm_ik`]) for the object pose
+    /// `z` whose θ has sine and cosine `theta` (the tips' `φ_i = θ + α_i` by
+    /// [`Grasp::tip_angle`], no further `sin_cos`).
     #[inline]
-    pub fn link_angles(&self, z: &Vector3<f64>, theta: SinCos) -> Result<[LinkAngles<3>; 2], PoseError> {
+    pub fn grasp_ik(&self, z: &Vector3<f64>, theta: SinCos) -> Result<[ArmIk; 2], PoseError> {
         let g = &self.grasp;
-        Ok([
-            self.inverse_kinematics_angles_sc(0, &g.tip_pose_sc(0, z, theta), g.tip_angle_sc(0, theta))?,
-            self.inverse_kinematics_angles_sc(1, &g.tip_pose_sc(1, z, theta), g.tip_angle_sc(1, theta))?,
-        ])
+        Ok([self.arm_ik(0, &g.tip_pose(0, z, theta), g.tip_angle(0, theta))?, self.arm_ik(1, &g.tip_pose(1, z, theta), g.tip_angle(1, theta))?])
     }
 }
 
-impl DualArm {
-    /// [`DualArm::link_angles`] without the angles: each arm's link-angle
-    /// cosines and sines, with `q` and `φ` left NaN (the hot path: the
-    /// dynamics and the controller read only the cosines and sines; the joint
-    /// angles are computed where a sample is recorded, [`DualArm::link_angles`]).
-    #[inline]
-    pub fn link_trig(&self, z: &Vector3<f64>, theta: SinCos) -> Result<[LinkAngles<3>; 2], PoseError> {
-        let g = &self.grasp;
-        Ok([
-            self.inverse_kinematics_trig_sc(0, &g.tip_pose_sc(0, z, theta), g.tip_angle_sc(0, theta))?.angles,
-            self.inverse_kinematics_trig_sc(1, &g.tip_pose_sc(1, z, theta), g.tip_angle_sc(1, theta))?.angles,
-        ])
-    }
-}
-
-/// The inverse kinematics' trigonometric part with what the angles are then computed from.
-struct IkTrig {
-    angles: LinkAngles<3>,
+/// One arm's inverse kinematics at one tip pose ([`DualArm::arm_ik`]): the
+/// link angles' cosines and sines, which the dynamics read, and what the joint
+/// angles are computed from when asked ([`ArmIk::q`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArmIk {
+    /// The link angles' cosines and sines.
+    pub trig: LinkTrig<3>,
     wx: f64,
     wy: f64,
     kx: f64,
     ky: f64,
     cos_q2: f64,
+    sign: f64,
+    tip_angle: f64,
+}
+
+impl ArmIk {
+    /// The joint angles: `q_1 = atan2(w) − atan2(k)`, `q_2 = ± acos c_2` (the
+    /// elbow's sign), `q_3 = φ − q_1 − q_2`, rad.
+    #[inline]
+    pub fn q(&self) -> Vector3<f64> {
+        let q1 = self.wy.atan2(self.wx) - self.ky.atan2(self.kx);
+        let q2 = self.sign * self.cos_q2.acos();
+        Vector3::new(q1, q2, self.tip_angle - q1 - q2)
+    }
+}
+
+/// Where a measurement's joint angles come from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum JointAngles {
+    /// Read (a state that holds them, or encoders).
+    Known([Vector3<f64>; 2]),
+    /// The rigid grasp's inverse kinematics, computed when asked.
+    Grasp([ArmIk; 2]),
 }
 
 /// Everything the rigid grasp fixes at one object state `(z, ż)` (docs/model.md#the-grasp-maps):
@@ -175,14 +167,14 @@ struct IkTrig {
 /// `Ȧ_i = J_i⁻¹ (Ġ_i − J̇_i A_i)`, so that `q̇_i = A_i ż` and
 /// `q̈_i = A_i z̈ + Ȧ_i ż`. Plain data, computed once per evaluation and shared
 /// by plant and controller (their kinematics are the same; only masses differ).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GraspKinematics {
     /// Object pose z = (x, y, θ).
     pub z: Vector3<f64>,
     /// Object velocity ż.
     pub z_dot: Vector3<f64>,
-    /// Joint angles q_i, rad.
-    pub q: [Vector3<f64>; 2],
+    /// The joint angles ([`GraspKinematics::q`]).
+    joint_angles: JointAngles,
     /// Joint rates q̇_i = A_i ż, rad/s.
     pub q_dot: [Vector3<f64>; 2],
     /// Tip Jacobians J_i.
@@ -194,9 +186,27 @@ pub struct GraspKinematics {
     /// `Ȧ_i`.
     pub a_dot: [Matrix3<f64>; 2],
     /// sin θ and cos θ of the object angle, shared by the grasp maps.
-    pub theta: SinCos,
-    /// Each arm's q with its link angles' cosines and sines, shared by `H_i`, `C_i`, `G_i`.
-    pub angles: [LinkAngles<3>; 2],
+    pub theta_sin_cos: SinCos,
+    /// Each arm's link angles' cosines and sines, shared by `H_i`, `C_i`, `G_i`.
+    pub link_trig: [LinkTrig<3>; 2],
+}
+
+impl Default for GraspKinematics {
+    /// Everything zero (the joint angles too).
+    fn default() -> Self {
+        Self {
+            z: Vector3::zeros(),
+            z_dot: Vector3::zeros(),
+            joint_angles: JointAngles::Known([Vector3::zeros(); 2]),
+            q_dot: [Vector3::zeros(); 2],
+            j: [Matrix3::zeros(); 2],
+            j_inv: [Matrix3::zeros(); 2],
+            a: [Matrix3::zeros(); 2],
+            a_dot: [Matrix3::zeros(); 2],
+            theta_sin_cos: SinCos::default(),
+            link_trig: [LinkTrig::default(); 2],
+        }
+    }
 }
 
 impl GraspKinematics {
@@ -206,47 +216,65 @@ impl GraspKinematics {
     /// [`crate::linalg::smallest_singular_value_lower_bound`] where it clears the
     /// threshold, by the exact value elsewhere).
     pub fn new(model: &DualArm, z: &Vector3<f64>, z_dot: &Vector3<f64>, q: [Vector3<f64>; 2], sigma_threshold: f64) -> Result<Self, PoseError> {
-        Self::from_angles(model, z, z_dot, q.map(|q| LinkAngles::new(&q)), SinCos::of(z.z), sigma_threshold)
-    }
-
-    /// [`GraspKinematics::new`] from the arms' link angles (with their cosines
-    /// and sines, e.g. from [`DualArm::link_angles`]) and θ's sine and cosine.
-    #[inline]
-    pub fn from_angles(
-        model: &DualArm,
-        z: &Vector3<f64>,
-        z_dot: &Vector3<f64>,
-        angles: [LinkAngles<3>; 2],
-        theta: SinCos,
-        sigma_threshold: f64,
-    ) -> Result<Self, PoseError> {
         let mut out = Self::default();
-        out.set_from_angles(model, z, z_dot, &angles, theta, sigma_threshold)?;
+        out.set_from_joint_angles(model, z, z_dot, &q, &q.map(|q| LinkTrig::of(&q)), SinCos::of(z.z), sigma_threshold)?;
         Ok(out)
     }
 
-    /// [`GraspKinematics::from_angles`] written in place (the hot path: no
-    /// copy of this ~1 kB record per evaluation). On an error `self` holds a
-    /// partial, meaningless state.
+    /// The kinematics at `(z, ż)` with measured joint angles `q` and their link
+    /// angles' cosines and sines `trig`, θ's sine and cosine `theta`, written in
+    /// place (the hot path: no copy of this ~1 kB record per evaluation). On an
+    /// error `self` holds a partial, meaningless state.
     #[inline]
-    pub fn set_from_angles(
+    pub fn set_from_joint_angles(
         &mut self,
         model: &DualArm,
         z: &Vector3<f64>,
         z_dot: &Vector3<f64>,
-        angles: &[LinkAngles<3>; 2],
+        q: &[Vector3<f64>; 2],
+        trig: &[LinkTrig<3>; 2],
+        theta: SinCos,
+        sigma_threshold: f64,
+    ) -> Result<(), PoseError> {
+        self.joint_angles = JointAngles::Known(*q);
+        self.set_motion(model, z, z_dot, trig, theta, sigma_threshold)
+    }
+
+    /// The kinematics at `(z, ż)` from the rigid grasp's inverse kinematics
+    /// `ik` ([`DualArm::grasp_ik`] at `z` with θ's sine and cosine `theta`),
+    /// written in place; the joint angles are computed when asked ([`GraspKinematics::q`]).
+    #[inline]
+    pub fn set_from_grasp_ik(
+        &mut self,
+        model: &DualArm,
+        z: &Vector3<f64>,
+        z_dot: &Vector3<f64>,
+        ik: &[ArmIk; 2],
+        theta: SinCos,
+        sigma_threshold: f64,
+    ) -> Result<(), PoseError> {
+        self.joint_angles = JointAngles::Grasp(*ik);
+        self.set_motion(model, z, z_dot, &[ik[0].trig, ik[1].trig], theta, sigma_threshold)
+    }
+
+    #[inline]
+    fn set_motion(
+        &mut self,
+        model: &DualArm,
+        z: &Vector3<f64>,
+        z_dot: &Vector3<f64>,
+        trig: &[LinkTrig<3>; 2],
         theta: SinCos,
         sigma_threshold: f64,
     ) -> Result<(), PoseError> {
         let out = self;
         out.z = *z;
         out.z_dot = *z_dot;
-        out.q = [angles[0].q, angles[1].q];
-        out.theta = theta;
-        out.angles = *angles;
+        out.theta_sin_cos = theta;
+        out.link_trig = *trig;
         for i in 0..2 {
             let arm = &model.arms[i];
-            let j = arm.jacobian_at(&angles[i]);
+            let j = arm.jacobian_at(&trig[i]);
             // the cheap bound decides almost every state; the exact σ_min only near the threshold
             let bound = crate::linalg::smallest_singular_value_lower_bound(&j);
             if bound < sigma_threshold || bound.is_nan() {
@@ -258,11 +286,11 @@ impl GraspKinematics {
             let singular =
                 || PoseError::Singular { arm: ArmId::from_index(i), sigma_min: crate::linalg::smallest_singular_value(&j), threshold: sigma_threshold };
             let j_inv = crate::linalg::inverse3(&j).ok_or_else(singular)?;
-            let g = model.grasp.contact_map_sc(i, theta);
+            let g = model.grasp.contact_map(i, theta);
             let a = j_inv * g;
             let q_dot = a * z_dot;
-            let jd = arm.jacobian_dot_at(&angles[i], &q_dot);
-            let gd = model.grasp.contact_map_dot_sc(i, theta, z_dot.z);
+            let jd = arm.jacobian_dot_at(&trig[i], &q_dot);
+            let gd = model.grasp.contact_map_dot(i, theta, z_dot.z);
             out.j[i] = j;
             out.j_inv[i] = j_inv;
             out.a[i] = a;
@@ -270,6 +298,17 @@ impl GraspKinematics {
             out.a_dot[i] = j_inv * (gd - jd * a);
         }
         Ok(())
+    }
+
+    /// Joint angles q_i of both arms, rad: as read, or (on the rigid grasp)
+    /// from the inverse kinematics the measurement was made with ([`ArmIk::q`],
+    /// four `atan2`/`acos` per arm that the dynamics do not need, so computed here).
+    #[inline]
+    pub fn q(&self) -> [Vector3<f64>; 2] {
+        match &self.joint_angles {
+            JointAngles::Known(q) => *q,
+            JointAngles::Grasp([a, b]) => [a.q(), b.q()],
+        }
     }
 
     /// The smallest singular value σ_min(J_i) of each arm's tip Jacobian,
@@ -281,7 +320,7 @@ impl GraspKinematics {
 
     /// Joint angles of both arms as one 6-vector (q1..q6).
     pub fn q6(&self) -> nalgebra::Vector6<f64> {
-        let [a, b] = self.q;
+        let [a, b] = self.q();
         nalgebra::Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
     }
 }

@@ -2,183 +2,141 @@
 //! rows of `timeseries.csv`), a [`Recorder`] observer that keeps them in
 //! memory (for tests and short runs; `dualarm_io::run_folder::RunWriter`
 //! streams them to disk instead), and the run's [`Summary`], computed sample
-//! by sample (a `Summary` is itself an observer).
+//! by sample (a `Summary` is itself an observer). Each column of a sample is
+//! written once, in one table: name, unit, meaning and how it is filled.
 
 use crate::closed_loop::{ClosedLoop, StepOutputs};
 use crate::sim::Observer;
 
-/// The columns of a sample, in order: the names of `timeseries.csv`'s header.
-pub const COLUMNS: [&str; 70] = [
-    "t",
-    "x",
-    "y",
-    "theta",
-    "x_d",
-    "y_d",
-    "theta_d",
-    "f1",
-    "lambda1",
-    "mu1",
-    "f2",
-    "lambda2",
-    "mu2",
-    "tau1",
-    "tau2",
-    "tau3",
-    "tau4",
-    "tau5",
-    "tau6",
-    "q1",
-    "q2",
-    "q3",
-    "q4",
-    "q5",
-    "q6",
-    "xdot",
-    "ydot",
-    "thetadot",
-    "xdot_d",
-    "ydot_d",
-    "thetadot_d",
-    "qdot1",
-    "qdot2",
-    "qdot3",
-    "qdot4",
-    "qdot5",
-    "qdot6",
-    "fz_x",
-    "fz_y",
-    "fz_m",
-    "fzd_x",
-    "fzd_y",
-    "fzd_m",
-    "f1_d",
-    "lambda1_d",
-    "f2_d",
-    "lambda2_d",
-    "w_hat_norm",
-    "m_hat",
-    "j_hat",
-    "sigma_min1",
-    "sigma_min2",
-    "e_x",
-    "e_y",
-    "e_theta",
-    "traction1",
-    "traction2",
-    "friction_ratio1",
-    "friction_ratio2",
-    "slip1",
-    "slip2",
-    "gap1",
-    "gap2",
-    "held",
-    "cone_ratio1",
-    "cone_ratio2",
-    "internal_force_d",
-    "internal_force",
-    "internal_force_predicted",
-    "squeeze_violation",
-];
+/// One column of `timeseries.csv`: its header name, SI unit and meaning.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Column {
+    /// Header name.
+    pub name: &'static str,
+    /// SI unit ("—" when dimensionless).
+    pub unit: &'static str,
+    /// What it holds.
+    pub meaning: &'static str,
+}
+
+/// The columns of a sample (`COLUMNS`, in order) and how each is filled
+/// from one evaluation's outputs (`Sample::from_outputs`), in one table: a
+/// column's name, unit, meaning and value are written once, side by side.
+macro_rules! timeseries_columns {
+    (
+        fn from_outputs($o:ident: &StepOutputs, $w_hat_norm:ident: f64) { $($prelude:tt)* }
+        $( $name:literal, $unit:literal, $meaning:literal => $fill:expr; )*
+    ) => {
+        /// The columns of a sample, in order: `timeseries.csv`'s header.
+        pub const COLUMNS: [Column; [$($name),*].len()] = [$(Column { name: $name, unit: $unit, meaning: $meaning }),*];
+
+        impl Sample {
+            /// The sample of one evaluation's outputs; `w_hat_norm` is ‖Ŵ‖ at
+            /// the same state ([`crate::control::Controller::weight_norm`]).
+            pub fn from_outputs($o: &StepOutputs, $w_hat_norm: f64) -> Self {
+                $($prelude)*
+                Sample([$($fill),*])
+            }
+        }
+    };
+}
+
+timeseries_columns! {
+    fn from_outputs(o: &StepOutputs, w_hat_norm: f64) {
+        let k = &o.kin;
+        let r = &o.reference;
+        let c = &o.control;
+        let p = &o.plant;
+        let w = &p.wrench;
+        let q = k.q();
+        let e = r.z - k.z;
+        let sigma_min = k.sigma_min();
+        // |λ|/f: the friction coefficient the contact needs (∞ when it pulls or is free)
+        let traction = |i: usize| if w[i].f > 0.0 { w[i].lambda.abs() / w[i].f } else { f64::INFINITY };
+        // the pad's wrench cone: max(|λ|/(μ f), |n|/(w f)) ≤ 1 inside (NaN on the rigid grasp)
+        let cone = |i: usize| (traction(i) / p.friction_coefficient[i]).max(if w[i].f > 0.0 { w[i].n.abs() / (p.pad_half_width * w[i].f) } else { f64::INFINITY });
+        let cone = |i: usize| if p.pad_half_width.is_nan() { f64::NAN } else { cone(i) };
+        // the internal (squeeze) force Nᵀ F, asked (F^d) and delivered (the contact forces)
+        let n = &c.internal_direction;
+        let delivered = n[0] * w[0].f + n[1] * w[0].lambda + n[2] * w[1].f + n[3] * w[1].lambda;
+    }
+    "t", "s", "time" => o.t;
+    "x", "m", "object pose z: x" => k.z.x;
+    "y", "m", "object pose z: y" => k.z.y;
+    "theta", "rad", "object pose z: θ" => k.z.z;
+    "x_d", "m", "planned pose z_d: x" => r.z.x;
+    "y_d", "m", "planned pose z_d: y" => r.z.y;
+    "theta_d", "rad", "planned pose z_d: θ" => r.z.z;
+    "f1", "N", "normal force f_1 of contact 1 on the object (> 0 presses)" => w[0].f;
+    "lambda1", "N", "tangential force λ_1 of contact 1 (along −n)" => w[0].lambda;
+    "mu1", "N m", "contact moment n_1 of contact 1 (the column keeps its first name; μ is the friction coefficient)" => w[0].n;
+    "f2", "N", "normal force f_2 of contact 2 on the object (> 0 presses)" => w[1].f;
+    "lambda2", "N", "tangential force λ_2 of contact 2 (along −n)" => w[1].lambda;
+    "mu2", "N m", "contact moment n_2 of contact 2" => w[1].n;
+    "tau1", "N m", "joint torque τ_1 (arm 1, joint 1)" => c.tau[0];
+    "tau2", "N m", "joint torque τ_2 (arm 1, joint 2)" => c.tau[1];
+    "tau3", "N m", "joint torque τ_3 (arm 1, joint 3)" => c.tau[2];
+    "tau4", "N m", "joint torque τ_4 (arm 2, joint 1)" => c.tau[3];
+    "tau5", "N m", "joint torque τ_5 (arm 2, joint 2)" => c.tau[4];
+    "tau6", "N m", "joint torque τ_6 (arm 2, joint 3)" => c.tau[5];
+    "q1", "rad", "joint angle q_1 (arm 1, absolute from +X)" => q[0].x;
+    "q2", "rad", "joint angle q_2 (arm 1, relative)" => q[0].y;
+    "q3", "rad", "joint angle q_3 (arm 1, relative)" => q[0].z;
+    "q4", "rad", "joint angle q_4 (arm 2, absolute from +X)" => q[1].x;
+    "q5", "rad", "joint angle q_5 (arm 2, relative)" => q[1].y;
+    "q6", "rad", "joint angle q_6 (arm 2, relative)" => q[1].z;
+    "xdot", "m/s", "object velocity ż: x" => k.z_dot.x;
+    "ydot", "m/s", "object velocity ż: y" => k.z_dot.y;
+    "thetadot", "rad/s", "object velocity ż: θ" => k.z_dot.z;
+    "xdot_d", "m/s", "planned velocity ż_d: x" => r.z_dot.x;
+    "ydot_d", "m/s", "planned velocity ż_d: y" => r.z_dot.y;
+    "thetadot_d", "rad/s", "planned velocity ż_d: θ" => r.z_dot.z;
+    "qdot1", "rad/s", "joint rate q̇_1" => k.q_dot[0].x;
+    "qdot2", "rad/s", "joint rate q̇_2" => k.q_dot[0].y;
+    "qdot3", "rad/s", "joint rate q̇_3" => k.q_dot[0].z;
+    "qdot4", "rad/s", "joint rate q̇_4" => k.q_dot[1].x;
+    "qdot5", "rad/s", "joint rate q̇_5" => k.q_dot[1].y;
+    "qdot6", "rad/s", "joint rate q̇_6" => k.q_dot[1].z;
+    "fz_x", "N", "resultant of the contacts on the object F_z: x" => p.resultant.x;
+    "fz_y", "N", "resultant of the contacts on the object F_z: y" => p.resultant.y;
+    "fz_m", "N m", "resultant of the contacts on the object F_z: moment" => p.resultant.z;
+    "fzd_x", "N", "the controller's desired resultant F_z^d (eq. 16): x" => c.fz_d.x;
+    "fzd_y", "N", "the controller's desired resultant F_z^d (eq. 16): y" => c.fz_d.y;
+    "fzd_m", "N m", "the controller's desired resultant F_z^d (eq. 16): moment" => c.fz_d.z;
+    "f1_d", "N", "desired contact force F^d (eq. 18): f_1" => c.f_d[0];
+    "lambda1_d", "N", "desired contact force F^d (eq. 18): λ_1" => c.f_d[1];
+    "f2_d", "N", "desired contact force F^d (eq. 18): f_2" => c.f_d[2];
+    "lambda2_d", "N", "desired contact force F^d (eq. 18): λ_2" => c.f_d[3];
+    "w_hat_norm", "—", "Frobenius norm of the network weights Ŵ (NaN when the controller does not say)" => w_hat_norm;
+    "m_hat", "kg", "the controller's object estimate M̂" => c.sigma0_hat.x;
+    "j_hat", "kg m²", "the controller's object estimate Ĵ" => c.sigma0_hat.y;
+    "sigma_min1", "m", "smallest singular value of arm 1's tip Jacobian J_1" => sigma_min[0];
+    "sigma_min2", "m", "smallest singular value of arm 2's tip Jacobian J_2" => sigma_min[1];
+    "e_x", "m", "tracking error z_d − z: x" => e.x;
+    "e_y", "m", "tracking error z_d − z: y" => e.y;
+    "e_theta", "rad", "tracking error z_d − z: θ" => e.z;
+    "traction1", "—", "|λ_1| / f_1, the friction coefficient contact 1 needs (inf when it pulls)" => traction(0);
+    "traction2", "—", "|λ_2| / f_2, the friction coefficient contact 2 needs (inf when it pulls)" => traction(1);
+    "friction_ratio1", "—", "traction1 / μ: above 1 contact 1 would slip (NaN on the rigid grasp)" => traction(0) / p.friction_coefficient[0];
+    "friction_ratio2", "—", "traction2 / μ: above 1 contact 2 would slip (NaN on the rigid grasp)" => traction(1) / p.friction_coefficient[1];
+    "slip1", "m", "slip of contact 1 along its face since the start (0 on the rigid grasp)" => p.slip[0];
+    "slip2", "m", "slip of contact 2 along its face since the start (0 on the rigid grasp)" => p.slip[1];
+    "gap1", "m", "separation of pad 1 from its face (0 on the rigid grasp)" => p.gap[0];
+    "gap2", "m", "separation of pad 2 from its face (0 on the rigid grasp)" => p.gap[1];
+    "held", "—", "1 while the object is held, 0 once dropped" => if p.held { 1.0 } else { 0.0 };
+    "cone_ratio1", "—", "pad 1's wrench-cone ratio max(|λ_1|/(μ f_1), |n_1|/(w f_1)): inside the cone ≤ 1 (NaN on the rigid grasp)" => cone(0);
+    "cone_ratio2", "—", "pad 2's wrench-cone ratio (as cone_ratio1)" => cone(1);
+    "internal_force_d", "N", "the internal (squeeze) force asked for, Nᵀ F^d" => n.dot(&c.f_d);
+    "internal_force", "N", "the internal force delivered, Nᵀ F (the contact forces)" => delivered;
+    "internal_force_predicted", "N", "the internal force the controller's rigid-grasp model predicts (auto and optimal squeeze; NaN otherwise)" => c.internal_force_predicted;
+    "squeeze_violation", "N", "the optimal squeeze's least violation of the pads' cones (0 when feasible)" => c.squeeze_violation;
+}
 
 /// One row: the values at the start of a step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample(pub [f64; COLUMNS.len()]);
 
 impl Sample {
-    /// The sample of one evaluation's outputs;
-    /// `w_hat_norm` is ‖Ŵ‖ at the same state ([`crate::control::Controller::weight_norm`]).
-    pub fn from_outputs(o: &StepOutputs, w_hat_norm: f64) -> Self {
-        let k = &o.kin;
-        let r = &o.reference;
-        let c = &o.control;
-        let p = &o.plant;
-        let w = &p.wrench;
-        let e = r.z - k.z;
-        let sigma_min = k.sigma_min();
-        // |λ|/f: the friction coefficient the contact needs (∞ when it pulls or is free)
-        let traction = |i: usize| if w[i].f > 0.0 { w[i].lambda.abs() / w[i].f } else { f64::INFINITY };
-        // the pad's wrench cone: max(|λ|/(μ f), |μ|/(w f)) ≤ 1 inside (NaN on the rigid grasp)
-        let cone =
-            |i: usize| (traction(i) / p.friction_coefficient[i]).max(if w[i].f > 0.0 { w[i].mu.abs() / (p.pad_half_width * w[i].f) } else { f64::INFINITY });
-        let cone = |i: usize| if p.pad_half_width.is_nan() { f64::NAN } else { cone(i) };
-        // the internal (squeeze) force Nᵀ F, asked (F^d) and delivered (the contact forces)
-        let n = &c.internal_direction;
-        let delivered = n[0] * w[0].f + n[1] * w[0].lambda + n[2] * w[1].f + n[3] * w[1].lambda;
-        Sample([
-            o.t,
-            k.z.x,
-            k.z.y,
-            k.z.z,
-            r.z.x,
-            r.z.y,
-            r.z.z,
-            w[0].f,
-            w[0].lambda,
-            w[0].mu,
-            w[1].f,
-            w[1].lambda,
-            w[1].mu,
-            c.tau[0],
-            c.tau[1],
-            c.tau[2],
-            c.tau[3],
-            c.tau[4],
-            c.tau[5],
-            k.q[0].x,
-            k.q[0].y,
-            k.q[0].z,
-            k.q[1].x,
-            k.q[1].y,
-            k.q[1].z,
-            k.z_dot.x,
-            k.z_dot.y,
-            k.z_dot.z,
-            r.z_dot.x,
-            r.z_dot.y,
-            r.z_dot.z,
-            k.q_dot[0].x,
-            k.q_dot[0].y,
-            k.q_dot[0].z,
-            k.q_dot[1].x,
-            k.q_dot[1].y,
-            k.q_dot[1].z,
-            p.resultant.x,
-            p.resultant.y,
-            p.resultant.z,
-            c.fz_d.x,
-            c.fz_d.y,
-            c.fz_d.z,
-            c.f_d[0],
-            c.f_d[1],
-            c.f_d[2],
-            c.f_d[3],
-            w_hat_norm,
-            c.sigma0_hat.x,
-            c.sigma0_hat.y,
-            sigma_min[0],
-            sigma_min[1],
-            e.x,
-            e.y,
-            e.z,
-            traction(0),
-            traction(1),
-            traction(0) / p.friction_coefficient[0],
-            traction(1) / p.friction_coefficient[1],
-            p.slip[0],
-            p.slip[1],
-            p.gap[0],
-            p.gap[1],
-            if p.held { 1.0 } else { 0.0 },
-            cone(0),
-            cone(1),
-            n.dot(&c.f_d),
-            delivered,
-            c.internal_force_predicted,
-            c.squeeze_violation,
-        ])
-    }
-
     /// The value of column `name` (panics on an unknown name: a programming error).
     pub fn get(&self, name: &str) -> f64 {
         self.0[column(name).expect("known column")]
@@ -187,7 +145,12 @@ impl Sample {
 
 /// Index of a column by name.
 pub fn column(name: &str) -> Option<usize> {
-    COLUMNS.iter().position(|c| *c == name)
+    COLUMNS.iter().position(|c| c.name == name)
+}
+
+/// The column names, in order (the header of `timeseries.csv`).
+pub fn column_names() -> impl Iterator<Item = &'static str> {
+    COLUMNS.iter().map(|c| c.name)
 }
 
 /// An observer that keeps every sample in memory (preallocate with
@@ -444,7 +407,7 @@ impl SummaryColumns {
     const fn find(name: &str) -> usize {
         let mut i = 0;
         while i < COLUMNS.len() {
-            if const_eq(COLUMNS[i], name) {
+            if const_eq(COLUMNS[i].name, name) {
                 return i;
             }
             i += 1;

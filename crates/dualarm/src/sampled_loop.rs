@@ -94,10 +94,7 @@ impl<P: Plant + Clone, C: Controller + Clone> SampledLoop<P, C> {
         let period = self.stepper.period();
         for k in 0..=periods {
             let t = k as f64 * period;
-            let holds = self.stepper.plant().holds(x_plant);
-            self.stepper.plant().measure_into(t, x_plant, &mut self.true_kin)?;
-            // the joint angles too: the sensors read them and the sample records them
-            self.stepper.plant().record_joint_angles(x_plant, &mut self.true_kin);
+            let holds = self.stepper.plant().measure(t, x_plant, &mut self.true_kin)?;
             let kin = match &mut self.sensors {
                 // Once the object is lost the controller lets go (τ = 0 below) and
                 // its sensors are no longer read: a measured pose of the limp arms

@@ -24,7 +24,7 @@
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::arm::LinkAngles;
+use crate::arm::LinkTrig;
 use crate::error::{non_negative, positive, ParamError, PoseError};
 use crate::linalg::SinCos;
 use crate::model::{DualArm, GraspKinematics};
@@ -105,14 +105,14 @@ pub struct Measurement {
 /// The controller's kinematic state (its rigid-grasp model) from a
 /// measurement: J_i and the link angles from the measured q, the grasp maps
 /// from the measured z, and `q̇_i = A_i ż` as the rigid grasp implies
-/// ([`GraspKinematics::set_from_angles`]). Fails where a measured J_i is
+/// ([`GraspKinematics::set_from_joint_angles`]). Fails where a measured J_i is
 /// singular below `sigma_threshold`.
 pub fn measurement_kinematics(model: &DualArm, m: &Measurement, sigma_threshold: f64, kin: &mut GraspKinematics) -> Result<(), PoseError> {
     if !(m.q.iter().chain(&m.q_dot).chain([&m.z, &m.z_dot]).all(|v| v.iter().all(|x| x.is_finite()))) {
         return Err(PoseError::NonFinite { what: "measurement" });
     }
-    let angles = [LinkAngles::new(&m.q[0]), LinkAngles::new(&m.q[1])];
-    kin.set_from_angles(model, &m.z, &m.z_dot, &angles, SinCos::of(m.z.z), sigma_threshold)
+    let trig = [LinkTrig::of(&m.q[0]), LinkTrig::of(&m.q[1])];
+    kin.set_from_joint_angles(model, &m.z, &m.z_dot, &m.q, &trig, SinCos::of(m.z.z), sigma_threshold)
 }
 
 /// The object pose and velocity from the joints alone (module docs): the mean
@@ -124,7 +124,7 @@ pub fn pose_from_kinematics(model: &DualArm, q: &[Vector3<f64>; 2], q_dot: &[Vec
         let arm = &model.arms[i];
         let tip = arm.tip_pose(&q[i]);
         let theta = tip.z - model.grasp.tip_angles[i];
-        let r = model.grasp.contact_offset(i, theta);
+        let r = model.grasp.contact_offset(i, SinCos::of(theta));
         z += Vector3::new(tip.x - r.x, tip.y - r.y, theta);
         let twist = arm.jacobian(&q[i]) * q_dot[i];
         let g_inv = Matrix3::new(1.0, 0.0, r.y, 0.0, 1.0, -r.x, 0.0, 0.0, 1.0);

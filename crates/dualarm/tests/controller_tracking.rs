@@ -46,7 +46,7 @@ fn lyapunov(sys: &Loop, lambda: f64) -> (f64, f64) {
     };
     let mut m: Matrix3<f64> = model.object.mass_matrix();
     for i in 0..2 {
-        m += k.a[i].transpose() * model.arms[i].mass_matrix(&k.q[i]) * k.a[i];
+        m += k.a[i].transpose() * model.arms[i].mass_matrix(&k.q()[i]) * k.a[i];
     }
     let s: Vector3<f64> = (r.z_dot - k.z_dot) + lambda * (r.z - k.z);
     let xi = Vector6::from_iterator((k.a[0] * s).iter().chain((k.a[1] * s).iter()).copied());

@@ -1,14 +1,17 @@
-//! RK4 with the network weights in factored form (`Rk4::step_factored`, the
-//! default when the weight rate is rank one) against RK4 over the full state
-//! (`Rk4::step_full`): the same method, so the two runs may differ by rounding
-//! only. Checked on the rigid reference run, on the pad plant with the object
-//! held and with it dropped (where the controller stops adapting), and the
-//! fallback to the full state when an update-law modification reads Ŵ.
+//! RK4 with the network weights in factored form (`FactoredRk4`, which
+//! `Experiment::run` takes when the weight rate is rank one) against RK4 over
+//! the full state (`Rk4`): the same method, so the two runs may differ by
+//! rounding only. Checked on the rigid reference run, on the pad plant with
+//! the object held and with it dropped (where the controller stops adapting),
+//! the fallback to the full state when an update-law modification reads Ŵ,
+//! and a controller of one's own wrapping the paper's, which forwards only
+//! what the trait requires: it integrates with plain RK4, correctly.
 
-use dualarm::experiment::Experiment;
+use dualarm::control::{ControlOutputs, Controller};
+use dualarm::experiment::{Experiment, FactoredRk4};
 use dualarm::sim::rk4::Rk4;
 use dualarm::sim::System;
-use dualarm::Scenario;
+use dualarm::{ClosedLoop, GraspKinematics, Reference, Scenario};
 
 /// Runs `ex` for its whole duration both ways; returns the largest difference
 /// of each state entry over all steps relative to that entry's largest
@@ -17,13 +20,13 @@ fn compare(ex: &Experiment) -> (f64, Vec<f64>, Vec<f64>) {
     let (mut full, mut fact) = (ex.system.clone(), ex.system.clone());
     let (mut xf, mut xk) = (ex.x0.clone(), ex.x0.clone());
     let mut rk = Rk4::new(xf.len());
-    let block = fact.factored_block().expect("the paper controller's weight rate is rank one");
+    let mut fk = FactoredRk4::new(&fact).expect("the paper controller's weight rate is rank one");
     let mut scale = vec![1.0f64; xf.len()];
     let mut worst = 0.0f64;
     for k in 0..ex.steps {
         let t = k as f64 * ex.dt;
-        rk.step_full(&mut full, t, &mut xf, ex.dt, &mut ()).unwrap();
-        rk.step_factored(&mut fact, t, &mut xk, ex.dt, &mut (), block.clone()).unwrap();
+        rk.step_observed(&mut full, t, &mut xf, ex.dt, &mut ()).unwrap();
+        fk.step_observed(&mut fact, t, &mut xk, ex.dt, &mut ()).unwrap();
         for i in 0..xf.len() {
             scale[i] = scale[i].max(xf[i].abs());
             let d = (xf[i] - xk[i]).abs() / scale[i];
@@ -74,8 +77,69 @@ fn an_update_law_that_reads_the_weights_uses_the_full_state() {
     let mut sc = Scenario::default();
     sc.controller.adaptation.sigma = Some(0.1);
     let ex = sc.build().unwrap();
-    assert_eq!(ex.system.factored_block(), None);
+    assert!(FactoredRk4::new(&ex.system).is_none());
     let ex = Scenario::default().build().unwrap();
-    let np = ex.system.plant_dim();
-    assert_eq!(ex.system.factored_block(), Some(np..np + 300));
+    assert!(FactoredRk4::new(&ex.system).is_some());
+}
+
+/// A controller of one's own around another: it forwards the three methods
+/// the trait requires and `project_state`, nothing else (the records' ‖Ŵ‖ it
+/// leaves to the default, NaN).
+struct Wrapper<C>(C);
+
+impl<C: Controller> Controller for Wrapper<C> {
+    fn state_dim(&self) -> usize {
+        self.0.state_dim()
+    }
+    fn initial_state(&self, x: &mut [f64]) {
+        self.0.initial_state(x)
+    }
+    fn control(&mut self, t: f64, kin: &GraspKinematics, r: &Reference, state: &[f64], dstate: &mut [f64]) -> ControlOutputs {
+        self.0.control(t, kin, r, state, dstate)
+    }
+    fn project_state(&self, state: &mut [f64]) {
+        self.0.project_state(state)
+    }
+}
+
+#[test]
+fn a_wrapper_forwarding_only_control_integrates_the_paper_controller_with_full_rk4() {
+    let mut sc = Scenario::default();
+    sc.sim.duration = 0.5;
+    let mut ex = sc.build().unwrap();
+    // the experiment's own run: factored RK4
+    let mut factored = dualarm::record::Recorder::default();
+    ex.run(&mut factored).unwrap();
+    // the same loop, unwrapped, with plain RK4
+    let mut plain_loop = ex.system.clone();
+    let mut x_plain = ex.x0.clone();
+    let mut plain = dualarm::record::Recorder::default();
+    dualarm::simulate(&mut plain_loop, &mut x_plain, 0.0, ex.dt, ex.steps, &mut plain).unwrap();
+    // the wrapper, from its own initial state
+    let mut wrapped = ClosedLoop::new(ex.system.plant.clone(), Wrapper(ex.system.controller.clone()), ex.system.trajectory);
+    let mut x = wrapped.initial_state(&ex.start_pose()).unwrap();
+    assert_eq!(x, ex.x0);
+    let mut rec = dualarm::record::Recorder::default();
+    dualarm::simulate(&mut wrapped, &mut x, 0.0, ex.dt, ex.steps, &mut rec).unwrap();
+    assert_eq!(x, x_plain, "the wrapper integrates exactly as the unwrapped loop under plain RK4");
+    let col = dualarm::record::column("e_x").unwrap();
+    let mut worst = 0.0f64;
+    for (a, b) in rec.samples.iter().zip(&factored.samples) {
+        worst = worst.max((a.0[col] - b.0[col]).abs());
+    }
+    // measured: a few 1e-16 m apart; start-of-step weights (the trap) would be ~1e-6 m off
+    assert!(worst < 1e-12, "wrapper vs the experiment's factored run: |Δe_x| up to {worst:e} m");
+    assert!(rec.samples.iter().all(|s| s.get("w_hat_norm").is_nan()), "a controller that does not report ‖Ŵ‖ is recorded as unknown");
+}
+
+#[test]
+fn a_state_of_the_wrong_length_is_refused() {
+    let mut sc = Scenario::default();
+    sc.sim.duration = 0.01;
+    let ex = sc.build().unwrap();
+    // the paper controller's 302 states with a stateless controller
+    let mut lp = ClosedLoop::new(ex.system.plant.clone(), dualarm::control::Passive, ex.system.trajectory);
+    let mut x = ex.x0.clone();
+    let e = dualarm::simulate(&mut lp, &mut x, 0.0, ex.dt, ex.steps, &mut ()).unwrap_err();
+    assert!(e.to_string().contains("the state has 308 entries, the system 6"), "{e}");
 }

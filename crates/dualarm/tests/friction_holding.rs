@@ -95,7 +95,13 @@ fn after_a_drop_the_run_goes_on_and_the_object_falls_freely() {
     let mut obs = |t: f64, x: &[f64], s: &Loop| {
         let np = s.plant_dim();
         let o = s.outputs().unwrap();
-        log.push((t, s.plant.energy(&x[..np]).unwrap(), s.plant.holds(&x[..np]), o.kin.z.y, o.control.tau.norm()));
+        log.push((
+            t,
+            s.plant.energy(&x[..np]).unwrap(),
+            s.plant.measure(t, &x[..np], &mut dualarm::GraspKinematics::default()).unwrap(),
+            o.kin.z.y,
+            o.control.tau.norm(),
+        ));
     };
     let mut x = ex.x0.clone();
     dualarm::sim::simulate(&mut ex.system, &mut x, 0.0, ex.dt, ex.steps, &mut obs).expect("the run reaches its end");

@@ -27,6 +27,7 @@ impl Controller for Constant {
     fn control(&mut self, _t: f64, _kin: &GraspKinematics, _r: &Reference, _s: &[f64], _d: &mut [f64]) -> ControlOutputs {
         ControlOutputs { tau: self.0, ..Default::default() }
     }
+    fn project_state(&self, _state: &mut [f64]) {}
 }
 
 fn plant(pad: PadLaw) -> (FrictionPlant, Vec<f64>) {
@@ -58,7 +59,7 @@ fn preloaded_start_is_a_static_equilibrium() {
     let pad = PadLaw::default();
     let (p, x) = plant(pad);
     let tau = balancing_torques(&p, &x);
-    let kin = p.measure(0.0, &x).unwrap();
+    let kin = dualarm::GraspKinematics::measured(&p, 0.0, &x).unwrap();
     let mut dx = vec![0.0; x.len()];
     let mut out = PlantOutputs::default();
     p.derivative(0.0, &x, &kin, &tau, &mut dx, &mut out).unwrap();
@@ -86,8 +87,8 @@ fn energy_is_conserved_without_damping() {
     let (p, x0) = plant(pad);
     // the balancing torques with twice the squeeze: the arms and object start off equilibrium and oscillate
     let mut tau = balancing_torques(&p, &x0);
-    let kin = p.measure(0.0, &x0).unwrap();
-    let jbt = p.model().grasp.force_jacobian_t(x0[8], &kin.j);
+    let kin = dualarm::GraspKinematics::measured(&p, 0.0, &x0).unwrap();
+    let jbt = p.model().grasp.force_jacobian_t(dualarm::linalg::SinCos::of(x0[8]), &kin.j);
     tau += jbt * (p.model().grasp.internal_force() * pad.preload * 2f64.sqrt());
     let elastic = |p: &FrictionPlant, x: &[f64]| {
         let c = p.contacts(x);

@@ -35,14 +35,15 @@ impl Controller for Press {
         let mut tau = Vector6::zeros();
         for i in 0..2 {
             let arm = &self.model.arms[i];
-            let phi = arm.tip_pose(&kin.q[i]).z;
+            let phi = arm.tip_pose(&kin.q()[i]).z;
             let half_weight = 0.5 * self.model.object.mass() * self.model.object.gravity();
             let press = Vector3::new(self.force * phi.cos(), self.force * phi.sin() + half_weight, 0.0);
-            let t = arm.gravity_torque(&kin.q[i]) + kin.j[i].transpose() * press;
+            let t = arm.gravity_torque(&kin.q()[i]) + kin.j[i].transpose() * press;
             tau.fixed_rows_mut::<3>(3 * i).copy_from(&t);
         }
         ControlOutputs { tau, ..Default::default() }
     }
+    fn project_state(&self, _state: &mut [f64]) {}
 }
 
 const MU: f64 = 0.5;

@@ -15,7 +15,7 @@ type Row = ([f64; 4], f64);
 
 fn rows(p: &[ContactWrench; 2], c: &PadCones) -> Vec<Row> {
     let (kl, kw, w, l, dy) = (c.friction_slope, c.moment_slope, c.half_width, c.width, c.offset_difference);
-    let (a1, b1, c1, a2, b2, c2) = (p[0].f, p[0].lambda, p[0].mu, p[1].f, p[1].lambda, p[1].mu);
+    let (a1, b1, c1, a2, b2, c2) = (p[0].f, p[0].lambda, p[0].n, p[1].f, p[1].lambda, p[1].n);
     let mut r = Vec::new();
     for sg in [1.0, -1.0] {
         // sg (b1 + t) ≤ kl (a1 + s) + v
@@ -123,7 +123,7 @@ impl Rng {
 }
 
 fn random_wrench(rng: &mut Rng) -> ContactWrench {
-    ContactWrench { f: rng.uniform(-100.0, 200.0), lambda: rng.uniform(-100.0, 100.0), mu: rng.uniform(-5.0, 5.0) }
+    ContactWrench { f: rng.uniform(-100.0, 200.0), lambda: rng.uniform(-100.0, 100.0), n: rng.uniform(-5.0, 5.0) }
 }
 
 fn random_cones(rng: &mut Rng) -> PadCones {
@@ -208,7 +208,7 @@ fn matches_vertex_enumeration_on_degenerate_problems() {
         c.offset_difference =
             rng.pick(&[0.0, c.friction_slope * c.width + 2.0 * c.moment_slope, -(c.friction_slope * c.width + 2.0 * c.moment_slope), 2.0 * c.moment_slope]);
         let pick =
-            |rng: &mut Rng| ContactWrench { f: rng.pick(&[0.0, 4.0, -4.0, 16.0]), lambda: rng.pick(&[0.0, 2.0, -2.0, 8.0]), mu: rng.pick(&[0.0, 0.25, -0.25]) };
+            |rng: &mut Rng| ContactWrench { f: rng.pick(&[0.0, 4.0, -4.0, 16.0]), lambda: rng.pick(&[0.0, 2.0, -2.0, 8.0]), n: rng.pick(&[0.0, 0.25, -0.25]) };
         let p1 = pick(&mut rng);
         let p = if k % 3 == 0 { [p1, p1] } else { [p1, pick(&mut rng)] };
         infeasible += usize::from(check(&p, &c, "degenerate"));

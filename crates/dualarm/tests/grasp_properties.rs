@@ -22,13 +22,13 @@ proptest! {
         let model = sc.dual_arm().unwrap();
         let Ok(q) = model.joint_angles(&z) else { return Ok(()) };
         let Ok(kin) = GraspKinematics::new(&model, &z, &z_dot, q, 1e-3) else { return Ok(()) };
-        let e = model.grasp.grasp_matrix(z.z);
-        let jbt = model.grasp.force_jacobian_t(z.z, &kin.j);
+        let e = model.grasp.grasp_matrix(dualarm::linalg::SinCos::of(z.z));
+        let jbt = model.grasp.force_jacobian_t(dualarm::linalg::SinCos::of(z.z), &kin.j);
         let mut at = nalgebra::SMatrix::<f64, 3, 6>::zeros();
         at.fixed_view_mut::<3, 3>(0, 0).copy_from(&kin.a[0].transpose());
         at.fixed_view_mut::<3, 3>(0, 3).copy_from(&kin.a[1].transpose());
         prop_assert!((at * jbt - e).norm() < 1e-9, "Lemma 1: {}", at * jbt - e);
-        let ep = model.grasp.grasp_matrix_pinv(z.z);
+        let ep = model.grasp.grasp_matrix_pinv(dualarm::linalg::SinCos::of(z.z));
         prop_assert!((e * ep - Matrix3::identity()).norm() < 1e-12);
         prop_assert!((at * jbt * ep - Matrix3::identity()).norm() < 1e-9);
         let n = model.grasp.internal_force();
@@ -37,7 +37,7 @@ proptest! {
         // inverse kinematics puts each tip on its contact
         for i in 0..2 {
             let tip = model.arms[i].tip_pose(&q[i]);
-            prop_assert!((tip - model.grasp.tip_pose(i, &z)).norm() < 1e-12);
+            prop_assert!((tip - model.grasp.tip_pose(i, &z, dualarm::linalg::SinCos::of(z.z))).norm() < 1e-12);
         }
     }
 

@@ -54,7 +54,7 @@ fn control_step_and_stepping_loop_do_not_allocate() {
         let ex = sc.build().unwrap();
         let mut sys = ex.system.clone();
         let np = sys.plant_dim();
-        let kin = sys.plant.measure(0.0, &ex.x0[..np]).unwrap();
+        let kin = dualarm::GraspKinematics::measured(&sys.plant, 0.0, &ex.x0[..np]).unwrap();
         let r = sys.trajectory.at(0.1);
         let mut dstate = vec![0.0; sys.controller.state_dim()];
         let xc = ex.x0[np..].to_vec();
@@ -130,11 +130,11 @@ fn sampled_loop_with_every_option_on_does_not_allocate() {
         let mut stepper = ex.plant_stepper();
         let mut ctrl = ex.discrete_controller();
         let mut x = ex.x0[..np].to_vec();
-        let mut kin = ex.system.plant.measure(0.0, &x).unwrap();
+        let mut kin = dualarm::GraspKinematics::measured(&ex.system.plant, 0.0, &x).unwrap();
         let n = allocations_during(|| {
             for k in 0..100 {
                 let t = k as f64 * 1e-3;
-                ex.system.plant.measure_into(t, &x, &mut kin).unwrap();
+                ex.system.plant.measure(t, &x, &mut kin).unwrap();
                 let out = ctrl.step(t, &kin);
                 let obs = stepper.step(t, &mut x, &out.tau).unwrap();
                 std::hint::black_box(obs);
@@ -161,7 +161,7 @@ fn optimal_squeeze_control_step_and_pad_loop_do_not_allocate() {
         let ex = sc.build().unwrap();
         let mut sys = ex.system.clone();
         let np = sys.plant_dim();
-        let kin = sys.plant.measure(0.0, &ex.x0[..np]).unwrap();
+        let kin = dualarm::GraspKinematics::measured(&sys.plant, 0.0, &ex.x0[..np]).unwrap();
         let r = sys.trajectory.at(0.1);
         let mut dstate = vec![0.0; sys.controller.state_dim()];
         let xc = ex.x0[np..].to_vec();

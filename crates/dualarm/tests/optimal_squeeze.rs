@@ -65,7 +65,6 @@ fn the_paper_variant_predicts_contact_moments_at_rest_and_the_split_variant_none
     // for the paper variant (the object counted twice), not for the split one
     use dualarm::control::Controller;
     use dualarm::experiment::AnyController;
-    use dualarm::plant::Plant;
     for (variant, expected) in [(Variant::Paper, 1.45), (Variant::Split, 0.0)] {
         let mut sc = Scenario::default();
         sc.plant.kind = PlantKind::Friction;
@@ -75,7 +74,7 @@ fn the_paper_variant_predicts_contact_moments_at_rest_and_the_split_variant_none
         let ex = sc.build().unwrap();
         let mut sys = ex.system.clone();
         let np = sys.plant_dim();
-        let kin = sys.plant.measure(0.0, &ex.x0[..np]).unwrap();
+        let kin = dualarm::GraspKinematics::measured(&sys.plant, 0.0, &ex.x0[..np]).unwrap();
         let r = sys.trajectory.at(0.0);
         let xc = ex.x0[np..].to_vec();
         let mut dstate = vec![0.0; xc.len()];
@@ -83,6 +82,6 @@ fn the_paper_variant_predicts_contact_moments_at_rest_and_the_split_variant_none
         let AnyController::Adaptive(c) = &sys.controller else { unreachable!() };
         let p = c.predicted_wrenches(&kin, &out.tau);
         println!("{variant:?}: predicted at t = 0 without a squeeze: {p:?}");
-        assert!((p[0].mu - expected).abs() < 0.01 && (p[1].mu + expected).abs() < 0.01, "{variant:?}: {p:?}");
+        assert!((p[0].n - expected).abs() < 0.01 && (p[1].n + expected).abs() < 0.01, "{variant:?}: {p:?}");
     }
 }

@@ -39,19 +39,19 @@ proptest! {
         let obj = &p.model().object;
         let mut sum = Vector3::zeros();
         for i in 0..2 {
-            sum += p.model().grasp.contact_map(i, th).transpose() * w[i];
+            sum += p.model().grasp.contact_map(i, dualarm::linalg::SinCos::of(th)).transpose() * w[i];
         }
         prop_assert!((obj.mass_matrix() * z_ddot + obj.gravity_wrench() - sum).norm() < 1e-9 * (1.0 + sum.norm()));
         // the paper's E maps (f, λ) to the resultant when the moments vanish
         let mut f = nalgebra::Vector4::zeros();
         let mut moments = 0.0;
         for i in 0..2 {
-            let c = paper_wrench(i, th, &w[i]);
+            let c = paper_wrench(i, dualarm::linalg::SinCos::of(th), &w[i]);
             f[2 * i] = c.f;
             f[2 * i + 1] = c.lambda;
-            moments += c.mu;
+            moments += c.n;
         }
-        let fz = p.model().grasp.grasp_matrix(th) * f + Vector3::new(0.0, 0.0, moments);
+        let fz = p.model().grasp.grasp_matrix(dualarm::linalg::SinCos::of(th)) * f + Vector3::new(0.0, 0.0, moments);
         prop_assert!((fz - sum).norm() < 1e-9 * (1.0 + sum.norm()));
     }
 }
@@ -111,7 +111,7 @@ fn passive_fall_keeps_mirror_symmetry() {
         worst = worst.max((x[0] - 0.54).abs()).max(x[2].abs());
         // mirrored joints: q_21 = π − q_11, q_22 = −q_12, q_23 = −q_13
         // (angles compared modulo 2π: the inverse kinematics returns atan2's branch)
-        let q = s.outputs().unwrap().kin.q;
+        let q = s.outputs().unwrap().kin.q();
         let wrap = |a: f64| (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
         worst = worst.max(wrap(q[1].x - (std::f64::consts::PI - q[0].x)).abs()).max(wrap(q[1].y + q[0].y).abs()).max(wrap(q[1].z + q[0].z).abs());
     };
@@ -128,10 +128,7 @@ fn initial_joint_angles_match_model_md() {
     let mut sys = ex.system.clone();
     let mut dx = vec![0.0; sys.dim()];
     sys.derivative(0.0, &ex.x0, &mut dx).unwrap();
-    // the joint angles are filled where a sample is recorded, not by every evaluation
-    assert!(sys.outputs().unwrap().kin.q[0].x.is_nan());
-    sys.complete_outputs(0.0, &ex.x0);
-    let q = sys.outputs().unwrap().kin.q;
+    let q = sys.outputs().unwrap().kin.q();
     let want = [[2.96972, -2.40377, -0.56594], [0.17187, 2.40377, 0.56594]];
     for i in 0..2 {
         for k in 0..3 {
@@ -151,4 +148,41 @@ fn unreachable_pose_is_an_error_not_a_panic() {
     sc.arms.left.links.pop();
     let err = sc.build().unwrap_err().to_string();
     assert!(err.contains("arms.left.links") && err.contains("exactly 3"), "{err}");
+}
+
+/// A controller of one's own that reads the joint angles of its measurement.
+struct ReadsJointAngles {
+    model: dualarm::model::DualArm,
+    worst: f64,
+    calls: usize,
+}
+
+impl dualarm::Controller for ReadsJointAngles {
+    fn state_dim(&self) -> usize {
+        0
+    }
+    fn initial_state(&self, _x: &mut [f64]) {}
+    fn control(&mut self, _t: f64, kin: &dualarm::GraspKinematics, _r: &dualarm::Reference, _s: &[f64], _d: &mut [f64]) -> dualarm::ControlOutputs {
+        let want = self.model.joint_angles(&kin.z).unwrap();
+        let q = kin.q();
+        for i in 0..2 {
+            self.worst = self.worst.max((q[i] - want[i]).abs().max());
+        }
+        self.calls += 1;
+        dualarm::ControlOutputs::default()
+    }
+    fn project_state(&self, _state: &mut [f64]) {}
+}
+
+#[test]
+fn a_user_controller_reads_the_joint_angles_of_its_measurement() {
+    let ex = passive_experiment(1e-3, 0.2);
+    let c = ReadsJointAngles { model: ex.model.clone(), worst: f64::NAN, calls: 0 };
+    let mut lp = dualarm::ClosedLoop::new(ex.system.plant.clone(), c, ex.system.trajectory);
+    let mut x = lp.initial_state(&ex.start_pose()).unwrap();
+    simulate(&mut lp, &mut x, 0.0, ex.dt, ex.steps, &mut ()).unwrap();
+    let c = &lp.controller;
+    assert_eq!(c.calls, 4 * ex.steps + 1, "every RK4 stage and the end");
+    // NaN (the joint angles unfilled) would leave `worst` NaN: f64::max ignores NaN only on one side
+    assert_eq!(c.worst, 0.0, "kin.q() is the inverse kinematics of kin.z, bit for bit");
 }

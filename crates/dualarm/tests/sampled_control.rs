@@ -3,7 +3,6 @@
 
 use dualarm::actuators::{ActuatorSpec, PerJoint};
 use dualarm::control::update_law::AdaptationSpec;
-use dualarm::plant::Plant;
 use dualarm::record::{Recorder, Sample, Summary};
 use dualarm::sensors::{measurement_kinematics, PoseSource, SensorSpec, Sensors, VelocitySource};
 use dualarm::sim::sampled::Observation;
@@ -141,7 +140,7 @@ fn pose_from_kinematics_is_exact_on_the_rigid_grasp_without_noise() {
     // a moving state: the rigid grasp's q̇ = A ż
     let z_dot = Vector3::new(0.1, -0.2, 0.3);
     let x = [obs.z.x, obs.z.y, obs.z.z, z_dot.x, z_dot.y, z_dot.z];
-    let kin = ex.system.plant.measure(0.0, &x).unwrap();
+    let kin = dualarm::GraspKinematics::measured(&ex.system.plant, 0.0, &x).unwrap();
     obs.z_dot = kin.z_dot;
     obs.q_dot = kin.q_dot;
     let spec = SensorSpec { pose: PoseSource::Kinematics, ..Default::default() };
@@ -267,7 +266,7 @@ fn the_plant_stepper_and_discrete_controller_reproduce_the_sampled_loop() {
         let t = k as f64 * t_period;
         let m = dualarm::sensors::Measurement { q: obs.q, q_dot: obs.q_dot, z: obs.z, z_dot: obs.z_dot };
         assert_eq!(m.z.x, s.get("x"));
-        let kin = ex.system.plant.measure(t, &x).unwrap();
+        let kin = dualarm::GraspKinematics::measured(&ex.system.plant, t, &x).unwrap();
         let w_before = dualarm::control::rbf::RbfNetwork::weight_norm(ctrl.w_hat());
         assert_eq!(w_before, s.get("w_hat_norm"));
         assert_eq!(ctrl.sigma0_hat().unwrap().x, s.get("m_hat"));

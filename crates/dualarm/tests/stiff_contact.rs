@@ -24,7 +24,7 @@ fn state_at(t: f64) -> (AnyPlant, Vec<f64>) {
 }
 
 fn rate(p: &AnyPlant, x: &[f64]) -> Vec<f64> {
-    let kin = p.measure(0.0, x).unwrap();
+    let kin = dualarm::GraspKinematics::measured(p, 0.0, x).unwrap();
     let mut dx = vec![0.0; x.len()];
     p.derivative(0.0, x, &kin, &Vector6::repeat(1.0), &mut dx, &mut PlantOutputs::default()).unwrap();
     dx

@@ -13,7 +13,7 @@
 //! use dualarm_io::run_folder::RunWriter;
 //! let scenario = dualarm::Scenario::default();
 //! let mut ex = scenario.build().unwrap();
-//! let mut writer = RunWriter::create(std::path::Path::new("runs/mine"), &scenario, false).unwrap();
+//! let mut writer = RunWriter::create(std::path::Path::new("runs/mine"), &ex, false).unwrap();
 //! let start = std::time::Instant::now();
 //! let result = ex.run(&mut writer);
 //! let pending = writer.finish(&result, start.elapsed().as_secs_f64()).unwrap();
@@ -112,17 +112,21 @@ pub struct RunWriter {
 }
 
 impl RunWriter {
-    /// Starts the folder `target` for a run of `scenario` and writes its
-    /// `scenario.toml` and the header of `timeseries.csv`. A `target` in use
-    /// is refused unless `replace` (then it is replaced whole at
-    /// [`PendingRun::commit`]).
-    pub fn create(target: &Path, scenario: &Scenario, replace: bool) -> Result<Self, OutputError> {
+    /// Starts the folder `target` for a run of the experiment `ex` and writes
+    /// its `scenario.toml` (the scenario as the experiment resolved it, with
+    /// the step it takes: `dualarm run`'s file) and the header of
+    /// `timeseries.csv`; the summary counts `ex`'s planned steps (control
+    /// periods with a control rate) and its drives' saturation. A `target` in
+    /// use is refused unless `replace` (then it is replaced whole at
+    /// [`PendingRun::commit`]). A loop of one's own around the experiment's
+    /// plant (another controller) is written with the experiment it came from.
+    pub fn create(target: &Path, ex: &Experiment, replace: bool) -> Result<Self, OutputError> {
+        let scenario = &ex.scenario;
         let staged = Staged::create(target, replace)?;
         let text = crate::reference::to_toml(scenario);
         crate::folder::write_atomic(staged.path(), SCENARIO_FILE, |w| w.write_all(text.as_bytes()))?;
         let csv = staged.path().join(TIMESERIES_FILE);
         let rows = TimeseriesWriter::create(&csv).map_err(|source| OutputError { path: csv, source })?;
-        let every = scenario.sim.record_every.map_or(1, |k| usize::try_from(k).unwrap_or(usize::MAX).max(1));
         Ok(Self {
             staged,
             scenario: scenario.clone(),
@@ -131,21 +135,13 @@ impl RunWriter {
             scenario_digest: Digest::of(text.as_bytes()),
             rows: Some(rows),
             error: None,
-            summary: Summary::start(),
-            every,
+            summary: ex.summary_start(),
+            every: ex.record_every,
             seen: 0,
             pending: None,
             last_t: f64::NAN,
-            planned_steps: dualarm::sim::step_count(scenario.sim.duration, scenario.sim.dt.unwrap_or(dualarm::sim::step::REFERENCE_STEP)),
+            planned_steps: ex.steps,
         })
-    }
-
-    /// Counts for the experiment `ex`: its planned steps (control periods with
-    /// a control rate) and its summary's saturation counts (its drives' limits).
-    pub fn for_experiment(mut self, ex: &Experiment) -> Self {
-        self.planned_steps = ex.steps;
-        self.summary = ex.summary_start();
-        self
     }
 
     /// Names the controller in `summary.json` (a controller of one's own; default: `controller.kind`).
@@ -271,7 +267,7 @@ impl PendingRun {
 
 /// Runs a built experiment into the folder `target` (not yet committed).
 pub fn run_experiment(mut ex: Experiment, target: &Path, replace: bool) -> Result<PendingRun, OutputError> {
-    let mut writer = RunWriter::create(target, &ex.scenario, replace)?.for_experiment(&ex);
+    let mut writer = RunWriter::create(target, &ex, replace)?;
     let start = Instant::now();
     let result = ex.run(&mut writer);
     let wall_time_s = start.elapsed().as_secs_f64();

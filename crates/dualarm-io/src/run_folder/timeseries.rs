@@ -1,5 +1,5 @@
 //! `timeseries.csv` written as the run goes: the header
-//! [`dualarm::record::COLUMNS`], then one row per recorded sample, each value
+//! [`dualarm::record::COLUMNS`] names, then one row per recorded sample, each value
 //! in Rust's shortest round-trip `{}` form (the same scenario gives the same
 //! bytes). Rows go to disk through a buffer: memory does not grow with the run.
 
@@ -7,7 +7,7 @@ use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
-use dualarm::record::{Sample, COLUMNS};
+use dualarm::record::{column_names, Sample};
 
 use super::digest::{Digest, FileDigest};
 
@@ -24,7 +24,7 @@ impl TimeseriesWriter {
     /// Creates `path` and writes the header.
     pub fn create(path: &Path) -> std::io::Result<Self> {
         let mut w = Self { out: BufWriter::with_capacity(1 << 16, File::create(path)?), line: Vec::with_capacity(2048), digest: Digest::new(), rows: 0 };
-        w.line.extend_from_slice(COLUMNS.join(",").as_bytes());
+        w.line.extend_from_slice(column_names().collect::<Vec<_>>().join(",").as_bytes());
         w.line.push(b'\n');
         w.flush_line()?;
         Ok(w)

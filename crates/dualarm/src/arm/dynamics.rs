@@ -8,7 +8,7 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use super::{Arm, LinkAngles};
+use super::{Arm, LinkTrig};
 
 /// `Tᵀ X T` for T the lower-triangular matrix of ones: suffix sums over rows and columns.
 fn congruence_lower_ones<const N: usize>(x: &SMatrix<f64, N, N>) -> SMatrix<f64, N, N> {
@@ -38,11 +38,11 @@ fn transpose_lower_ones<const N: usize>(v: &SVector<f64, N>) -> SVector<f64, N> 
 impl<const N: usize> Arm<N> {
     /// Mass (inertia) matrix `H(q)` (N×N, symmetric positive definite), kg m².
     pub fn mass_matrix(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-        self.mass_matrix_at(&LinkAngles::new(q))
+        self.mass_matrix_at(&LinkTrig::of(q))
     }
 
-    /// [`Arm::mass_matrix`] from precomputed angles.
-    pub fn mass_matrix_at(&self, ang: &LinkAngles<N>) -> SMatrix<f64, N, N> {
+    /// [`Arm::mass_matrix`] from the link angles' cosines and sines.
+    pub fn mass_matrix_at(&self, ang: &LinkTrig<N>) -> SMatrix<f64, N, N> {
         let mut hphi = SMatrix::<f64, N, N>::zeros();
         for i in 0..N {
             hphi[(i, i)] = self.a[(i, i)];
@@ -58,7 +58,7 @@ impl<const N: usize> Arm<N> {
     /// Coriolis and centrifugal matrix `C(q, q̇)` (N×N) from the Christoffel
     /// symbols of H, so that `Ḣ − 2C` is skew-symmetric; N m s.
     pub fn coriolis_matrix(&self, q: &SVector<f64, N>, q_dot: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-        let ang = LinkAngles::new(q);
+        let ang = LinkTrig::of(q);
         let phid = self.absolute_angles(q_dot);
         let mut cphi = SMatrix::<f64, N, N>::zeros();
         for i in 0..N {
@@ -76,19 +76,19 @@ impl<const N: usize> Arm<N> {
         self.coriolis_apply(q, q_dot, q_dot)
     }
 
-    /// [`Arm::coriolis_torque`] from precomputed angles.
-    pub fn coriolis_torque_at(&self, ang: &LinkAngles<N>, q_dot: &SVector<f64, N>) -> SVector<f64, N> {
+    /// [`Arm::coriolis_torque`] from the link angles' cosines and sines.
+    pub fn coriolis_torque_at(&self, ang: &LinkTrig<N>, q_dot: &SVector<f64, N>) -> SVector<f64, N> {
         self.coriolis_apply_at(ang, q_dot, q_dot)
     }
 
     /// `C(q, q̇) w` for any joint-rate vector `w`, without forming C:
     /// `Tᵀ (C_φ (T w))`, `(C_φ y)_i = Σ_j a_ij sin(φ_i − φ_j) φ̇_j y_j`.
     pub fn coriolis_apply(&self, q: &SVector<f64, N>, q_dot: &SVector<f64, N>, w: &SVector<f64, N>) -> SVector<f64, N> {
-        self.coriolis_apply_at(&LinkAngles::new(q), q_dot, w)
+        self.coriolis_apply_at(&LinkTrig::of(q), q_dot, w)
     }
 
-    /// [`Arm::coriolis_apply`] from precomputed angles.
-    pub fn coriolis_apply_at(&self, ang: &LinkAngles<N>, q_dot: &SVector<f64, N>, w: &SVector<f64, N>) -> SVector<f64, N> {
+    /// [`Arm::coriolis_apply`] from the link angles' cosines and sines.
+    pub fn coriolis_apply_at(&self, ang: &LinkTrig<N>, q_dot: &SVector<f64, N>, w: &SVector<f64, N>) -> SVector<f64, N> {
         let phid = self.absolute_angles(q_dot);
         let y = self.absolute_angles(w);
         let mut c = SVector::<f64, N>::zeros();
@@ -106,11 +106,11 @@ impl<const N: usize> Arm<N> {
 
     /// Gravity torques `G(q) = ∂V/∂q`, N m: `G_φ,j = g cos φ_j Σ_{k≥j} m_k d_kj`, `G = Tᵀ G_φ`.
     pub fn gravity_torque(&self, q: &SVector<f64, N>) -> SVector<f64, N> {
-        self.gravity_torque_at(&LinkAngles::new(q))
+        self.gravity_torque_at(&LinkTrig::of(q))
     }
 
-    /// [`Arm::gravity_torque`] from precomputed angles.
-    pub fn gravity_torque_at(&self, ang: &LinkAngles<N>) -> SVector<f64, N> {
+    /// [`Arm::gravity_torque`] from the link angles' cosines and sines.
+    pub fn gravity_torque_at(&self, ang: &LinkTrig<N>) -> SVector<f64, N> {
         let mut g = SVector::<f64, N>::zeros();
         for j in 0..N {
             g[j] = self.gravity * ang.cos[j] * self.first_moment[j];

@@ -5,32 +5,29 @@ use nalgebra::{SMatrix, SVector, Vector2, Vector3};
 
 use super::Arm;
 
-/// The joint angles `q` of one arm with the absolute link angles
-/// `φ_k = q_0 + … + q_k` and their cosines and sines: everything the
-/// kinematics and dynamics take from `q`, computed once per state (the hot
+/// The cosines and sines of one arm's absolute link angles
+/// `φ_k = q_0 + … + q_k`: everything the kinematics and dynamics (the `_at`
+/// functions) take from the joint angles, computed once per state (the hot
 /// path otherwise calls `sin`/`cos` of the same angles a dozen times).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct LinkAngles<const N: usize> {
-    /// Joint angles q, rad.
-    pub q: SVector<f64, N>,
-    /// Absolute link angles φ, rad.
-    pub phi: SVector<f64, N>,
+pub struct LinkTrig<const N: usize> {
     /// cos φ_k.
     pub cos: SVector<f64, N>,
     /// sin φ_k.
     pub sin: SVector<f64, N>,
 }
 
-impl<const N: usize> Default for LinkAngles<N> {
+impl<const N: usize> Default for LinkTrig<N> {
     /// All angles zero.
     fn default() -> Self {
-        Self::new(&SVector::zeros())
+        Self::of(&SVector::zeros())
     }
 }
 
-impl<const N: usize> LinkAngles<N> {
-    /// The angles of joint state `q`: φ by partial sums, then N `sin_cos` calls.
-    pub fn new(q: &SVector<f64, N>) -> Self {
+impl<const N: usize> LinkTrig<N> {
+    /// The link angles' cosines and sines of joint state `q`: φ by partial
+    /// sums ([`Arm::absolute_angles`]), then N `sin_cos` calls.
+    pub fn of(q: &SVector<f64, N>) -> Self {
         let mut phi = *q;
         for k in 1..N {
             phi[k] += phi[k - 1];
@@ -40,7 +37,7 @@ impl<const N: usize> LinkAngles<N> {
         for k in 0..N {
             (sin[k], cos[k]) = phi[k].sin_cos();
         }
-        Self { q: *q, phi, cos, sin }
+        Self { cos, sin }
     }
 
     /// `cos(φ_i − φ_j) = cos φ_i cos φ_j + sin φ_i sin φ_j`.
@@ -77,13 +74,13 @@ impl<const N: usize> Arm<N> {
         Vector3::new(p.x, p.y, phi[N - 1])
     }
 
-    /// [`Arm::tip_pose`] from precomputed angles (the same arithmetic).
-    pub fn tip_pose_at(&self, ang: &LinkAngles<N>) -> Vector3<f64> {
+    /// The tip's position of [`Arm::tip_pose`] from the link angles' cosines and sines (the same arithmetic), m.
+    pub fn tip_position_at(&self, trig: &LinkTrig<N>) -> Vector2<f64> {
         let mut p = self.base;
         for k in 0..N {
-            p += self.links[k].length * Vector2::new(ang.cos[k], ang.sin[k]);
+            p += self.links[k].length * Vector2::new(trig.cos[k], trig.sin[k]);
         }
-        Vector3::new(p.x, p.y, ang.phi[N - 1])
+        p
     }
 
     /// Position of each link's centre of mass, m.
@@ -115,11 +112,11 @@ impl<const N: usize> Arm<N> {
     /// Tip Jacobian `J(q)` (3×N): `(ṗ_x, ṗ_y, φ̇) = J q̇`. Column m is
     /// `(−Σ_{j≥m} l_j sin φ_j, Σ_{j≥m} l_j cos φ_j, 1)`.
     pub fn jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, 3, N> {
-        self.jacobian_at(&LinkAngles::new(q))
+        self.jacobian_at(&LinkTrig::of(q))
     }
 
-    /// [`Arm::jacobian`] from precomputed angles.
-    pub fn jacobian_at(&self, ang: &LinkAngles<N>) -> SMatrix<f64, 3, N> {
+    /// [`Arm::jacobian`] from the link angles' cosines and sines.
+    pub fn jacobian_at(&self, ang: &LinkTrig<N>) -> SMatrix<f64, 3, N> {
         let mut j = SMatrix::<f64, 3, N>::zeros();
         let (mut sx, mut sy) = (0.0, 0.0);
         for m in (0..N).rev() {
@@ -136,11 +133,11 @@ impl<const N: usize> Arm<N> {
     /// Time derivative of the tip Jacobian, `J̇(q, q̇)` (3×N). Column m is
     /// `(−Σ_{j≥m} l_j cos φ_j φ̇_j, −Σ_{j≥m} l_j sin φ_j φ̇_j, 0)`.
     pub fn jacobian_dot(&self, q: &SVector<f64, N>, q_dot: &SVector<f64, N>) -> SMatrix<f64, 3, N> {
-        self.jacobian_dot_at(&LinkAngles::new(q), q_dot)
+        self.jacobian_dot_at(&LinkTrig::of(q), q_dot)
     }
 
-    /// [`Arm::jacobian_dot`] from precomputed angles.
-    pub fn jacobian_dot_at(&self, ang: &LinkAngles<N>, q_dot: &SVector<f64, N>) -> SMatrix<f64, 3, N> {
+    /// [`Arm::jacobian_dot`] from the link angles' cosines and sines.
+    pub fn jacobian_dot_at(&self, ang: &LinkTrig<N>, q_dot: &SVector<f64, N>) -> SMatrix<f64, 3, N> {
         let phid = self.absolute_angles(q_dot);
         let mut jd = SMatrix::<f64, 3, N>::zeros();
         let (mut sx, mut sy) = (0.0, 0.0);

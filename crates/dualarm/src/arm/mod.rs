@@ -11,7 +11,7 @@
 pub mod dynamics;
 pub mod kinematics;
 
-pub use kinematics::LinkAngles;
+pub use kinematics::LinkTrig;
 
 use nalgebra::{SMatrix, SVector, Vector2};
 use serde::{Deserialize, Serialize};

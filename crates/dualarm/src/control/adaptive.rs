@@ -28,19 +28,18 @@ use crate::grasp::side_sign;
 use crate::model::{DualArm, GraspKinematics};
 use crate::plant::rigid::{paper_wrench, RigidGrasp};
 use crate::plant::ContactWrench;
-use crate::sim::Stage;
 use crate::trajectory::Reference;
 
 /// The joint torques `J_iᵀ W_i` that apply the paper-frame wrenches `w`
 /// (`(f_i, λ_i, μ_i)` on the object) at the tips: `W_i = (−(−1)^i f_i u − λ_i n, μ_i)`
 /// in the world frame, the inverse of [`paper_wrench`].
 pub fn internal_torque(kin: &GraspKinematics, w: &[ContactWrench; 2]) -> Vector6<f64> {
-    let (s, c) = kin.z.z.sin_cos();
+    let (s, c) = (kin.theta_sin_cos.sin, kin.theta_sin_cos.cos);
     let mut tau = Vector6::zeros();
     for i in 0..2 {
         let fx = -side_sign(i) * w[i].f * c + w[i].lambda * s;
         let fy = -side_sign(i) * w[i].f * s - w[i].lambda * c;
-        let t = kin.j[i].transpose() * Vector3::new(fx, fy, w[i].mu);
+        let t = kin.j[i].transpose() * Vector3::new(fx, fy, w[i].n);
         tau.fixed_rows_mut::<3>(3 * i).copy_from(&t);
     }
     tau
@@ -74,19 +73,44 @@ pub struct AdaptiveController {
     update_law: UpdateLaw,
     /// Workspace: the m activations h(x).
     h: Vec<f64>,
-    /// Workspace of the factored RK4 step: the activations h_k of its four
-    /// stages (m each) and their ξ_k ([`Controller::control_factored`]).
-    stage_h: Vec<f64>,
-    stage_xi: [Vector6<f64>; 4],
 }
 
 /// How [`AdaptiveController::evaluate`] treats the weights' rate.
-#[derive(Debug, Clone, Copy)]
-enum WeightRate {
+enum WeightRate<'a> {
     /// Ŵ as given; its rate written into the state rate.
     Full,
-    /// RK4 stage `stage` in factored form: Ŵ_n + `shift` K_{stage−1}; the rate kept.
-    Factored { stage: usize, shift: f64 },
+    /// RK4 stage `stage` in factored form: Ŵ_n + `shift` K_{stage−1}; the rate kept in `stages`.
+    Factored { stages: &'a mut FactoredStages, stage: usize, shift: f64 },
+}
+
+/// The rates of Ŵ at the four stages of one RK4 step in factored form
+/// (docs/model.md#integration-and-the-closed-loop): under the paper's law the
+/// stage rate is the rank-one `K_k = Γ h_k ξ_kᵀ`, kept as its activations h_k
+/// (m each) and its ξ_k, so the step never forms Ŵ's stage values or rates.
+/// Owned by the stepper that uses it (`experiment::FactoredRk4`).
+#[derive(Debug, Clone)]
+pub struct FactoredStages {
+    h: Vec<f64>,
+    xi: [Vector6<f64>; 4],
+}
+
+impl FactoredStages {
+    /// Room for the stages of a network of `nodes` hidden nodes.
+    pub fn new(nodes: usize) -> Self {
+        Self { h: vec![0.0; 4 * nodes], xi: [Vector6::zeros(); 4] }
+    }
+
+    /// Sets the rate kept for stage `stage` to zero (the object left the pads:
+    /// the controller stops adapting).
+    pub fn zero(&mut self, stage: usize) {
+        self.xi[stage] = Vector6::zeros();
+    }
+
+    /// The RK4 update of the weights `w` over a step of `dt` from the rates
+    /// kept at its four stages: `Ŵ ← Ŵ + dt/6 (K₁ + 2 (K₂ + K₃) + K₄)`.
+    pub fn advance(&self, net: &RbfNetwork, w: &mut [f64], dt: f64) {
+        net.advance_rk4(w, &self.h, &self.xi, dt);
+    }
 }
 
 impl AdaptiveController {
@@ -95,18 +119,7 @@ impl AdaptiveController {
     pub fn new(model: DualArm, gains: Gains, variant: Variant, network: Option<NetworkPart>, object_model: bool) -> Self {
         let m = network.as_ref().map_or(0, |n| n.net.nodes());
         let squeeze = SqueezeLaw { mode: Squeeze::Off, friction: 1.0, margin: 0.0, half_width: 0.0, min_normal_force: 0.0, max_normal_force: f64::INFINITY };
-        Self {
-            model,
-            gains,
-            variant,
-            network,
-            object_model,
-            squeeze,
-            update_law: UpdateLaw::default(),
-            h: vec![0.0; m],
-            stage_h: vec![0.0; 4 * m],
-            stage_xi: [Vector6::zeros(); 4],
-        }
+        Self { model, gains, variant, network, object_model, squeeze, update_law: UpdateLaw::default(), h: vec![0.0; m] }
     }
 
     /// The same controller with the squeeze `squeeze` added to its desired
@@ -133,12 +146,44 @@ impl AdaptiveController {
     pub fn predicted_wrenches(&self, kin: &GraspKinematics, tau: &Vector6<f64>) -> [ContactWrench; 2] {
         // a stack copy of the model (no heap), only in auto mode
         let (_, w) = RigidGrasp::new(self.model.clone(), 0.0).forward_dynamics(kin, tau);
-        [paper_wrench(0, kin.z.z, &w[0]), paper_wrench(1, kin.z.z, &w[1])]
+        [paper_wrench(0, kin.theta_sin_cos, &w[0]), paper_wrench(1, kin.theta_sin_cos, &w[1])]
     }
 
     /// The nominal object parameters σ₀ = (M, J) of the controller's model: σ̂₀(0).
     pub fn nominal_sigma0(&self) -> Vector2<f64> {
         Vector2::new(self.model.object.mass(), self.model.object.inertia())
+    }
+
+    /// The network, when eq. (19) has one.
+    pub fn network(&self) -> Option<&RbfNetwork> {
+        self.network.as_ref().map(|n| &n.net)
+    }
+
+    /// Whether the weights' rate is rank one and free of Ŵ, `dŴ/dt = Γ h ξᵀ`
+    /// (the paper's law, eq. 27, with no modification that reads Ŵ): then
+    /// RK4 may carry Ŵ in factored form ([`FactoredStages`]).
+    pub fn weights_rank_one(&self) -> bool {
+        self.network.is_some() && self.update_law.is_paper()
+    }
+
+    /// [`Controller::control`] at RK4 stage `stage` (0–3) with the weights in
+    /// factored form: `state[..weight_count()]` holds Ŵ_n, the weights at the
+    /// start of the step, and the stage's weights are `Ŵ_n + shift K_{stage−1}`
+    /// with the rate kept in `stages` at the previous stage (shift 0 at stage 0).
+    /// Keeps this stage's rate in `stages` and writes `dstate` beyond the weights
+    /// only. Only where [`AdaptiveController::weights_rank_one`].
+    pub fn control_factored(
+        &mut self,
+        kin: &GraspKinematics,
+        r: &Reference,
+        state: &[f64],
+        dstate: &mut [f64],
+        stages: &mut FactoredStages,
+        stage: usize,
+        shift: f64,
+    ) -> ControlOutputs {
+        debug_assert!(self.weights_rank_one() && stage < 4);
+        self.evaluate(kin, r, state, dstate, WeightRate::Factored { stages, stage, shift })
     }
 }
 
@@ -175,45 +220,26 @@ impl Controller for AdaptiveController {
     fn control(&mut self, _t: f64, kin: &GraspKinematics, r: &Reference, state: &[f64], dstate: &mut [f64]) -> ControlOutputs {
         self.evaluate(kin, r, state, dstate, WeightRate::Full)
     }
-
-    fn weights_rank_one(&self) -> bool {
-        self.network.is_some() && self.update_law.is_paper()
-    }
-
-    fn control_factored(&mut self, _t: f64, kin: &GraspKinematics, r: &Reference, state: &[f64], dstate: &mut [f64], stage: Stage) -> ControlOutputs {
-        debug_assert!(self.weights_rank_one() && stage.index < 4);
-        self.evaluate(kin, r, state, dstate, WeightRate::Factored { stage: stage.index, shift: stage.shift })
-    }
-
-    fn zero_stage_rate(&mut self, stage: usize) {
-        self.stage_xi[stage] = Vector6::zeros();
-    }
-
-    fn advance_weights(&self, w: &mut [f64], dt: f64) {
-        if let Some(n) = &self.network {
-            n.net.advance_rk4(w, &self.stage_h, &self.stage_xi, dt);
-        }
-    }
 }
 
 impl AdaptiveController {
     /// Eq. (19) at one evaluation, with the weights as `mode` says.
-    fn evaluate(&mut self, kin: &GraspKinematics, r: &Reference, state: &[f64], dstate: &mut [f64], mode: WeightRate) -> ControlOutputs {
+    fn evaluate(&mut self, kin: &GraspKinematics, r: &Reference, state: &[f64], dstate: &mut [f64], mode: WeightRate<'_>) -> ControlOutputs {
         let g = &self.gains;
         let err = TrackingError::new(kin, r, &g.lambda);
         let xi = joint_error(kin, &err.s);
         let grasp = &self.model.grasp;
-        let e_pinv = grasp.grasp_matrix_pinv_sc(kin.theta);
-        let jbt = grasp.force_jacobian_t_sc(kin.theta, &kin.j);
+        let e_pinv = grasp.grasp_matrix_pinv(kin.theta_sin_cos);
+        let jbt = grasp.force_jacobian_t(kin.theta_sin_cos, &kin.j);
         let jbt_epinv = force_map(&jbt, &e_pinv);
-        let a = r.z_ddot + g.lambda.component_mul(&err.ed);
+        let a = r.z_ddot + g.lambda.component_mul(&err.e_dot);
         let v = r.z_dot + g.lambda.component_mul(&err.e);
         let mut tau = nominal_torque(&self.model, kin, &a, &v, self.variant, &jbt_epinv) + g.ks.component_mul(&xi);
         let mut out = ControlOutputs { sigma0_hat: self.nominal_sigma0(), internal_force_predicted: f64::NAN, ..Default::default() };
 
         let nw = self.weight_count();
         if let Some(n) = &self.network {
-            let x = Vector6::new(err.e.x, err.e.y, err.e.z, err.ed.x, err.ed.y, err.ed.z);
+            let x = Vector6::new(err.e.x, err.e.y, err.e.z, err.e_dot.x, err.e_dot.y, err.e_dot.z);
             let w_hat = &state[..nw];
             match mode {
                 WeightRate::Full => {
@@ -224,25 +250,25 @@ impl AdaptiveController {
                         self.update_law.weight_rate(w_hat, &mut dstate[..nw], n.net.rate(), xi.norm(), err.s.norm());
                     }
                 }
-                WeightRate::Factored { stage, shift } => {
+                WeightRate::Factored { stages, stage, shift } => {
                     // (Ŵ_n + shift Γ h' ξ'ᵀ)ᵀ h = Ŵ_nᵀ h + shift Γ (h'·h) ξ'
                     let m = n.net.nodes();
-                    let (before, this) = self.stage_h.split_at_mut(stage * m);
+                    let (before, this) = stages.h.split_at_mut(stage * m);
                     let h = &mut this[..m];
                     n.net.activations(&x, h);
                     tau += n.net.output(w_hat, h);
                     if stage > 0 {
                         let c = shift * n.net.rate() * n.net.activation_dot(&before[(stage - 1) * m..], h);
-                        tau += self.stage_xi[stage - 1] * c;
+                        tau += stages.xi[stage - 1] * c;
                     }
-                    self.stage_xi[stage] = xi;
+                    stages.xi[stage] = xi;
                 }
             }
         }
         if self.object_model {
             let sigma_hat = Vector2::new(state[nw], state[nw + 1]);
             let z_dot_r = r.z_dot + g.gamma.component_mul(&err.e);
-            let z_ddot_r = r.z_ddot + g.gamma.component_mul(&err.ed);
+            let z_ddot_r = r.z_ddot + g.gamma.component_mul(&err.e_dot);
             let s0 = kin.z_dot - z_dot_r;
             let gravity = self.model.object.gravity();
             let fz_d = desired_resultant(&z_ddot_r, gravity, &sigma_hat);

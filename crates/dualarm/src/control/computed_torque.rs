@@ -30,11 +30,15 @@ impl Controller for ComputedTorque {
     fn control(&mut self, _t: f64, kin: &GraspKinematics, r: &Reference, _state: &[f64], _dstate: &mut [f64]) -> ControlOutputs {
         let g = &self.gains;
         let err = TrackingError::new(kin, r, &g.lambda);
-        let theta = kin.theta;
+        let theta = kin.theta_sin_cos;
         let grasp = &self.model.grasp;
-        let jbt_epinv = force_map(&grasp.force_jacobian_t_sc(theta, &kin.j), &grasp.grasp_matrix_pinv_sc(theta));
-        let a = r.z_ddot + g.lambda.component_mul(&err.ed);
+        let jbt_epinv = force_map(&grasp.force_jacobian_t(theta, &kin.j), &grasp.grasp_matrix_pinv(theta));
+        let a = r.z_ddot + g.lambda.component_mul(&err.e_dot);
         let tau = nominal_torque(&self.model, kin, &a, &kin.z_dot, Variant::Paper, &jbt_epinv) + g.ks.component_mul(&joint_error(kin, &err.s));
         ControlOutputs { tau, sigma0_hat: nalgebra::Vector2::new(self.model.object.mass(), self.model.object.inertia()), ..Default::default() }
+    }
+    fn project_state(&self, _state: &mut [f64]) {}
+    fn weight_norm(&self, _state: &[f64]) -> f64 {
+        0.0
     }
 }

@@ -98,7 +98,7 @@ impl InternalWrench {
     /// The internal wrench on each pad, `(f, λ, μ)`, for cones `c`.
     pub fn wrenches(&self, c: &PadCones) -> [ContactWrench; 2] {
         let (s, t, m) = (self.squeeze, self.tangential, self.moment);
-        [ContactWrench { f: s, lambda: t, mu: m }, ContactWrench { f: s, lambda: -t, mu: -m - c.width * t + c.offset_difference * s }]
+        [ContactWrench { f: s, lambda: t, n: m }, ContactWrench { f: s, lambda: -t, n: -m - c.width * t + c.offset_difference * s }]
     }
 }
 
@@ -127,7 +127,7 @@ impl Affine {
 fn t_bounds(p: &[ContactWrench; 2], c: &PadCones) -> ([Affine; 3], [Affine; 3]) {
     let (kl, kw, w, l, dy) = (c.friction_slope, c.moment_slope, c.half_width, c.width, c.offset_difference);
     let (a1, b1, a2, b2) = (p[0].f, p[0].lambda, p[1].f, p[1].lambda);
-    let cc = p[0].mu + p[1].mu;
+    let cc = p[0].n + p[1].n;
     // |C + ΔY s − L t| ≤ k_w (a1 + a2 + 2s) + 2 w v  ⇔  t ∈ [(C + ΔY s − R)/L, (C + ΔY s + R)/L]
     let centre = Affine { p: cc / l, q: dy / l, r: 0.0 };
     let radius = Affine { p: kw * (a1 + a2) / l, q: 2.0 * kw / l, r: 2.0 * w / l };
@@ -201,9 +201,9 @@ pub fn optimal_internal_wrench(predicted: &[ContactWrench; 2], c: &PadCones) -> 
     let (kw, w) = (c.moment_slope, c.half_width);
     let r1 = kw * (predicted[0].f + s) + w * v;
     let r2 = kw * (predicted[1].f + s) + w * v;
-    let d = predicted[1].mu + c.offset_difference * s - c.width * t;
-    let m_lo = (-predicted[0].mu - r1).max(d - r2);
-    let m_hi = (-predicted[0].mu + r1).min(d + r2);
+    let d = predicted[1].n + c.offset_difference * s - c.width * t;
+    let m_lo = (-predicted[0].n - r1).max(d - r2);
+    let m_hi = (-predicted[0].n + r1).min(d + r2);
     InternalWrench { squeeze: s, tangential: t, moment: 0.5 * (m_lo + m_hi), violation: v }
 }
 
@@ -226,7 +226,7 @@ mod tests {
     fn inside(p: &[ContactWrench; 2], y: &InternalWrench, c: &PadCones, tol: f64) -> bool {
         let add = y.wrenches(c);
         (0..2).all(|i| {
-            let (f, l, m) = (p[i].f + add[i].f, p[i].lambda + add[i].lambda, p[i].mu + add[i].mu);
+            let (f, l, m) = (p[i].f + add[i].f, p[i].lambda + add[i].lambda, p[i].n + add[i].n);
             l.abs() <= c.friction_slope * f + y.violation + tol
                 && m.abs() <= c.moment_slope * f + c.half_width * y.violation + tol
                 && f >= c.min_normal_force - y.violation - tol
@@ -238,7 +238,7 @@ mod tests {
     fn the_weight_alone_needs_the_friction_squeeze() {
         // each pad carries half of a 9.8 N weight tangentially and nothing else:
         // the least normal force is 4.9 / 0.8, or f_min if larger
-        let p = [ContactWrench { f: 0.0, lambda: -4.9, mu: 0.0 }, ContactWrench { f: 0.0, lambda: -4.9, mu: 0.0 }];
+        let p = [ContactWrench { f: 0.0, lambda: -4.9, n: 0.0 }, ContactWrench { f: 0.0, lambda: -4.9, n: 0.0 }];
         let mut c = cones();
         c.min_normal_force = 0.0;
         let y = optimal_internal_wrench(&p, &c);
@@ -255,7 +255,7 @@ mod tests {
         // moments (k_w F each) and a couple of tangential forces ±t across the
         // width L (|t| ≤ k_λ F): 2 = (2 k_w + L k_λ) F, F = 2 / 0.32 = 6.25 N,
         // against 50 N for pad 1 alone
-        let p = [ContactWrench { f: 0.0, lambda: 0.0, mu: 2.0 }, ContactWrench::default()];
+        let p = [ContactWrench { f: 0.0, lambda: 0.0, n: 2.0 }, ContactWrench::default()];
         let mut c = cones();
         c.min_normal_force = 0.0;
         let y = optimal_internal_wrench(&p, &c);
@@ -266,7 +266,7 @@ mod tests {
 
     #[test]
     fn a_force_cap_makes_it_infeasible_and_the_least_violating_wrench_is_returned() {
-        let p = [ContactWrench { f: 0.0, lambda: -40.0, mu: 0.0 }, ContactWrench { f: 0.0, lambda: -40.0, mu: 0.0 }];
+        let p = [ContactWrench { f: 0.0, lambda: -40.0, n: 0.0 }, ContactWrench { f: 0.0, lambda: -40.0, n: 0.0 }];
         let mut c = cones();
         c.max_normal_force = 30.0;
         let y = optimal_internal_wrench(&p, &c);

@@ -21,7 +21,6 @@ use nalgebra::{Vector2, Vector3, Vector4, Vector6};
 
 use crate::error::{positive, ParamError};
 use crate::model::GraspKinematics;
-use crate::sim::Stage;
 use crate::trajectory::Reference;
 
 /// What a controller reports at one evaluation.
@@ -48,6 +47,18 @@ pub struct ControlOutputs {
     pub internal_force_predicted: f64,
 }
 
+impl ControlOutputs {
+    /// What a loop that knows only the applied torque records (a controller
+    /// closed outside the library, e.g. in Python): τ, and every internal of
+    /// the controller NaN (unknown, not zero: an estimate of M = 0 kg would be a claim).
+    pub fn torque_only(tau: Vector6<f64>) -> Self {
+        let nan2 = Vector2::repeat(f64::NAN);
+        let nan3 = Vector3::repeat(f64::NAN);
+        let nan4 = Vector4::repeat(f64::NAN);
+        Self { tau, fz_d: nan3, f_d: nan4, sigma0_hat: nan2, squeeze_violation: f64::NAN, internal_direction: nan4, internal_force_predicted: f64::NAN }
+    }
+}
+
 /// A controller: torques from the measured state and the reference, and the
 /// rate of its own state.
 pub trait Controller {
@@ -59,50 +70,25 @@ pub trait Controller {
     /// and the controller state `state`; writes the state's rate into `dstate`.
     fn control(&mut self, t: f64, kin: &GraspKinematics, r: &Reference, state: &[f64], dstate: &mut [f64]) -> ControlOutputs;
 
-    /// ‖Ŵ‖ (Frobenius) of the network weights held in `state`, 0 without a
-    /// network. A diagnostic for the records, computed only where a sample is
-    /// kept: the control law does not need it.
+    /// Projects the state back into the bounds of the update law after a
+    /// discrete step ([`update_law::UpdateLaw::project_state`]; a controller
+    /// without bounds leaves it as it is). Part of the controller's
+    /// integration, so it has no default: a wrapper forwards it.
+    fn project_state(&self, state: &mut [f64]);
+
+    /// ‖Ŵ‖ (Frobenius) of the network weights held in `state`, for the
+    /// records (computed only where a sample is kept: the control law does not
+    /// need it). NaN by default: a controller that does not say is recorded
+    /// as unknown, not as 0.
     fn weight_norm(&self, _state: &[f64]) -> f64 {
-        0.0
+        f64::NAN
     }
 
     /// Number of network weights at the front of the state (Ŵ, m×6 row-major);
-    /// any further entries are σ̂₀ = (M̂, Ĵ). 0 without a network.
+    /// any further entries are σ̂₀ = (M̂, Ĵ). 0 without a network (the default).
     fn weight_count(&self) -> usize {
         0
     }
-
-    /// Projects the state back into the bounds of the update law after a
-    /// discrete step ([`update_law::UpdateLaw::project_state`]); nothing by default.
-    fn project_state(&self, _state: &mut [f64]) {}
-
-    /// Whether the weights' rate is rank one and free of Ŵ, `dŴ/dt = Γ h ξᵀ`
-    /// (the paper's law, eq. 27, with no modification that reads Ŵ): then
-    /// RK4 may carry Ŵ in factored form ([`crate::sim::rk4::Rk4`];
-    /// docs/model.md#integration-and-the-closed-loop). False by default; a
-    /// controller that says true implements the three methods below.
-    fn weights_rank_one(&self) -> bool {
-        false
-    }
-
-    /// [`Controller::control`] at RK4 stage `stage` with the weights in
-    /// factored form: `state[..weight_count()]` holds Ŵ_n, the weights at the
-    /// start of the step, and the stage's weights are
-    /// `Ŵ_n + shift Γ h ξᵀ` with the `h, ξ` this controller kept at stage
-    /// `index − 1` (shift 0 at stage 0). Keeps this stage's `h, ξ` and writes
-    /// `dstate` beyond the weights only.
-    fn control_factored(&mut self, t: f64, kin: &GraspKinematics, r: &Reference, state: &[f64], dstate: &mut [f64], _stage: Stage) -> ControlOutputs {
-        self.control(t, kin, r, state, dstate)
-    }
-
-    /// Sets the weight rate kept for RK4 stage `stage` to zero (the object left
-    /// the pads: the controller stops adapting).
-    fn zero_stage_rate(&mut self, _stage: usize) {}
-
-    /// The RK4 update of the weights `w` over a step of `dt` from the rates
-    /// kept at its four stages: `Ŵ ← Ŵ + dt/6 (K₁ + 2 (K₂ + K₃) + K₄)`,
-    /// `K_k = Γ h_k ξ_kᵀ`.
-    fn advance_weights(&self, _w: &mut [f64], _dt: f64) {}
 }
 
 /// The controller gains of eqs. (11), (14), (16)–(17), all diagonal.
@@ -143,7 +129,7 @@ pub struct TrackingError {
     /// e = z_d − z.
     pub e: Vector3<f64>,
     /// ė = ż_d − ż.
-    pub ed: Vector3<f64>,
+    pub e_dot: Vector3<f64>,
     /// s = ė + Λ e.
     pub s: Vector3<f64>,
 }
@@ -152,8 +138,8 @@ impl TrackingError {
     /// Errors of the measured state against the reference, with Λ = diag(lambda).
     pub fn new(kin: &GraspKinematics, r: &Reference, lambda: &Vector3<f64>) -> Self {
         let e = r.z - kin.z;
-        let ed = r.z_dot - kin.z_dot;
-        Self { e, ed, s: ed + lambda.component_mul(&e) }
+        let e_dot = r.z_dot - kin.z_dot;
+        Self { e, e_dot, s: e_dot + lambda.component_mul(&e) }
     }
 }
 
@@ -175,5 +161,9 @@ impl Controller for Passive {
     fn initial_state(&self, _x: &mut [f64]) {}
     fn control(&mut self, _t: f64, _kin: &GraspKinematics, _r: &Reference, _state: &[f64], _dstate: &mut [f64]) -> ControlOutputs {
         ControlOutputs::default()
+    }
+    fn project_state(&self, _state: &mut [f64]) {}
+    fn weight_norm(&self, _state: &[f64]) -> f64 {
+        0.0
     }
 }

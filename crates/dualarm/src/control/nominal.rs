@@ -35,7 +35,7 @@ pub fn nominal_torque(
     let mut f0 = Vector6::zeros();
     for i in 0..2 {
         let arm = &model.arms[i];
-        let ang = &kin.angles[i];
+        let ang = &kin.link_trig[i];
         let h = arm.mass_matrix_at(ang);
         let av = kin.a[i] * v;
         let t = h * (kin.a[i] * a + kin.a_dot[i] * v) + arm.coriolis_apply_at(ang, &kin.q_dot[i], &av) + arm.gravity_torque_at(ang);

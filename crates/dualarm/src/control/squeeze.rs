@@ -167,7 +167,7 @@ impl SqueezeLaw {
                 for (i, w) in predicted.iter().enumerate() {
                     // |μ_i| ≤ (1 − m) w (f_i + a_i f)
                     if n[2 * i] > 0.0 && capacity > 0.0 {
-                        f = f.max((w.mu.abs() / capacity - w.f) / n[2 * i]);
+                        f = f.max((w.n.abs() / capacity - w.f) / n[2 * i]);
                     }
                 }
                 f

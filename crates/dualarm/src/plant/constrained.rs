@@ -15,6 +15,7 @@
 use nalgebra::{DMatrix, DVector, Matrix3, SVector, Vector3, Vector6};
 
 use crate::arm::Arm;
+use crate::linalg::SinCos;
 use crate::model::DualArm;
 use crate::model::GraspKinematics;
 
@@ -42,17 +43,18 @@ fn body_jacobian_dynamics(arm: &Arm<3>, q: &SVector<f64, 3>, q_dot: &SVector<f64
 pub fn constrained_dynamics(model: &DualArm, kin: &GraspKinematics, tau: &Vector6<f64>) -> (Vector3<f64>, [Vector3<f64>; 2]) {
     let mut a = DMatrix::<f64>::zeros(15, 15);
     let mut b = DVector::<f64>::zeros(15);
-    let theta = kin.z.z;
+    let theta = SinCos::of(kin.z.z);
     let obj = &model.object;
+    let q = kin.q();
     for i in 0..2 {
-        let (h, bias) = body_jacobian_dynamics(&model.arms[i], &kin.q[i], &kin.q_dot[i]);
+        let (h, bias) = body_jacobian_dynamics(&model.arms[i], &q[i], &kin.q_dot[i]);
         let o = 3 * i;
         a.view_mut((o, o), (3, 3)).copy_from(&h);
         for r in 0..3 {
             b[o + r] = tau[o + r] - bias[r];
         }
-        let j = model.arms[i].jacobian(&kin.q[i]);
-        let jd = model.arms[i].jacobian_dot(&kin.q[i], &kin.q_dot[i]);
+        let j = model.arms[i].jacobian(&q[i]);
+        let jd = model.arms[i].jacobian_dot(&q[i], &kin.q_dot[i]);
         let g = model.grasp.contact_map(i, theta);
         let gd = model.grasp.contact_map_dot(i, theta, kin.z_dot.z);
         let c = 9 + o;

@@ -31,10 +31,10 @@
 use nalgebra::{Complex, DMatrix, Matrix2x3, SMatrix, SVector, Vector2, Vector3, Vector6};
 
 use super::pad::PadLaw;
-use super::rigid::paper_wrench_sc;
+use super::rigid::paper_wrench;
 use super::stiff::StiffForces;
 use super::{Plant, PlantOutputs};
-use crate::arm::LinkAngles;
+use crate::arm::LinkTrig;
 use crate::error::{PoseError, SimError};
 use crate::grasp::side_sign;
 use crate::linalg::SinCos;
@@ -114,26 +114,33 @@ impl View<'_> {
 /// cosines, its tip pose, and θ's sine and cosine (the same values the
 /// per-call `sin_cos` of the arm's functions would give).
 struct Bodies {
-    angles: [LinkAngles<3>; 2],
+    angles: [LinkTrig<3>; 2],
     tips: [Vector3<f64>; 2],
     theta: SinCos,
+}
+
+/// Tip pose `(x, y, φ)` of arm `idx` at state `x` from its link angles' cosines and sines.
+fn tip_pose(model: &DualArm, x: &[f64], idx: usize, trig: &LinkTrig<3>) -> Vector3<f64> {
+    let arm = &model.arms[idx];
+    let p = arm.tip_position_at(trig);
+    Vector3::new(p.x, p.y, arm.absolute_angles(&View(x).q(idx))[2])
 }
 
 impl Bodies {
     fn new(model: &DualArm, x: &[f64]) -> Self {
         let v = View(x);
-        let angles = [LinkAngles::new(&v.q(0)), LinkAngles::new(&v.q(1))];
-        let tips = [model.arms[0].tip_pose_at(&angles[0]), model.arms[1].tip_pose_at(&angles[1])];
+        let angles = [LinkTrig::of(&v.q(0)), LinkTrig::of(&v.q(1))];
+        let tips = [tip_pose(model, x, 0, &angles[0]), tip_pose(model, x, 1, &angles[1])];
         Self { angles, tips, theta: SinCos::of(x[8]) }
     }
 
     /// The same values from `kin`, this state's measurement (which holds the
-    /// link angles with their sines and cosines, and θ's): no `sin_cos` again.
+    /// link angles' sines and cosines, and θ's): no `sin_cos` again.
     fn of_measurement(model: &DualArm, x: &[f64], kin: &GraspKinematics) -> Self {
-        debug_assert!((0..2).all(|i| kin.angles[i].q == View(x).q(i)) && kin.theta.sin == x[8].sin(), "kin is the measurement of x");
-        let angles = kin.angles;
-        let tips = [model.arms[0].tip_pose_at(&angles[0]), model.arms[1].tip_pose_at(&angles[1])];
-        Self { angles, tips, theta: kin.theta }
+        debug_assert!((0..2).all(|i| kin.q()[i] == View(x).q(i)) && kin.theta_sin_cos.sin == x[8].sin(), "kin is the measurement of x");
+        let angles = kin.link_trig;
+        let tips = [tip_pose(model, x, 0, &angles[0]), tip_pose(model, x, 1, &angles[1])];
+        Self { angles, tips, theta: kin.theta_sin_cos }
     }
 }
 
@@ -236,19 +243,18 @@ impl FrictionPlant {
     /// μ times its normal force).
     pub fn rest_state(&self, z0: &Vector3<f64>, x: &mut [f64]) -> Result<(), PoseError> {
         let grasp = &self.model.grasp;
-        let theta = z0.z;
+        let theta = SinCos::of(z0.z);
         let nvec = grasp.internal_force();
         let support = grasp.grasp_matrix_pinv(theta) * self.model.object.gravity_wrench();
         let shift = (self.pad.preload - 0.5 * (support[0] + support[2])) / (0.5 * (nvec[0] + nvec[2]));
         let f = support + nvec * shift;
-        let (s, c) = theta.sin_cos();
-        let u = Vector3::new(c, s, 0.0);
+        let u = Vector3::new(theta.cos, theta.sin, 0.0);
         x[..STATE_DIM].fill(0.0);
         x[6..9].copy_from_slice(z0.as_slice());
         for i in 0..2 {
             let f_i = f[2 * i].max(0.0);
             let depth = f_i / (2.0 * self.pad.stiffness);
-            let tip = grasp.tip_pose(i, z0) - side_sign(i) * depth * u;
+            let tip = grasp.tip_pose(i, z0, theta) - side_sign(i) * depth * u;
             let q = self.model.inverse_kinematics(i, &tip)?;
             x[3 * i..3 * i + 3].copy_from_slice(q.as_slice());
             // the object gets −λ_i n from contact i: each end carries half of −λ_i
@@ -394,20 +400,10 @@ impl Plant for FrictionPlant {
 
     fn initial_state(&self, z0: &Vector3<f64>, x: &mut [f64]) -> Result<(), SimError> {
         self.rest_state(z0, x).map_err(|cause| SimError { t: 0.0, cause })?;
-        self.measure(0.0, x).map(|_| ())
+        GraspKinematics::measured(self, 0.0, x).map(drop)
     }
 
-    fn measure(&self, t: f64, x: &[f64]) -> Result<GraspKinematics, SimError> {
-        let mut kin = GraspKinematics::default();
-        self.measure_holding_into(t, x, &mut kin)?;
-        Ok(kin)
-    }
-
-    fn measure_into(&self, t: f64, x: &[f64], kin: &mut GraspKinematics) -> Result<(), SimError> {
-        self.measure_holding_into(t, x, kin).map(|_| ())
-    }
-
-    fn measure_holding_into(&self, t: f64, x: &[f64], kin: &mut GraspKinematics) -> Result<bool, SimError> {
+    fn measure(&self, t: f64, x: &[f64], kin: &mut GraspKinematics) -> Result<bool, SimError> {
         Self::check_finite(t, x)?;
         let v = View(x);
         let bodies = Bodies::new(&self.model, x);
@@ -415,7 +411,8 @@ impl Plant for FrictionPlant {
         // Once the object is lost the controller lets go (closed_loop), and the
         // limp arms may pass near a singular pose: that no longer ends the run.
         let threshold = if held { self.sigma_threshold } else { 0.0 };
-        kin.set_from_angles(&self.model, &v.z(), &v.z_dot(), &bodies.angles, bodies.theta, threshold).map_err(|cause| SimError { t, cause })?;
+        kin.set_from_joint_angles(&self.model, &v.z(), &v.z_dot(), &[v.q(0), v.q(1)], &bodies.angles, bodies.theta, threshold)
+            .map_err(|cause| SimError { t, cause })?;
         Ok(held)
     }
 
@@ -491,11 +488,6 @@ impl Plant for FrictionPlant {
         ([v.q(0), v.q(1)], [v.q_dot(0), v.q_dot(1)])
     }
 
-    fn holds(&self, x: &[f64]) -> bool {
-        let bodies = Bodies::new(&self.model, x);
-        self.holds_at(x, &bodies, &self.contacts_at(x, &bodies))
-    }
-
     fn derivative(&self, t: f64, x: &[f64], kin: &GraspKinematics, tau: &Vector6<f64>, dxdt: &mut [f64], out: &mut PlantOutputs) -> Result<(), SimError> {
         let v = View(x);
         let z = v.z();
@@ -527,7 +519,7 @@ impl Plant for FrictionPlant {
             }
             let q_ddot = arm.mass_matrix_at(ang).cholesky().map(|c| c.solve(&gen)).unwrap_or_else(|| Vector3::repeat(f64::NAN));
             dxdt[RATES + 3 * i..RATES + 3 * i + 3].copy_from_slice(q_ddot.as_slice());
-            out.wrench[i] = paper_wrench_sc(i, bodies.theta, &Vector3::new(pad_force.x, pad_force.y, pad_moment));
+            out.wrench[i] = paper_wrench(i, bodies.theta, &Vector3::new(pad_force.x, pad_force.y, pad_moment));
             out.slip[i] = self.slip(i, &tip, &z, bodies.theta);
             let deepest = contacts[i][0].penetration.max(contacts[i][1].penetration);
             out.gap[i] = (-deepest).max(0.0);

@@ -22,15 +22,15 @@ use crate::model::GraspKinematics;
 
 /// Contact i's wrench on the object in the paper's terms: normal force `f`
 /// (N, > 0 presses into the object), tangential force `lambda` (N, along −n)
-/// and moment `mu` (N m, counter-clockwise).
+/// and moment `n` (N m, counter-clockwise; n_i in docs/model.md).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct ContactWrench {
     /// f_i, N.
     pub f: f64,
     /// λ_i, N.
     pub lambda: f64,
-    /// μ_i, N m.
-    pub mu: f64,
+    /// n_i, N m.
+    pub n: f64,
 }
 
 /// What a plant reports at one evaluation besides its derivative.
@@ -76,26 +76,13 @@ pub trait Plant {
     fn state_dim(&self) -> usize;
     /// The state the reference run starts from, the object at `z0` at rest.
     fn initial_state(&self, z0: &Vector3<f64>, x: &mut [f64]) -> Result<(), SimError>;
-    /// What a controller measures at state `x` (joint encoders and the object pose),
-    /// as the rigid-grasp kinematics built from them.
-    fn measure(&self, t: f64, x: &[f64]) -> Result<GraspKinematics, SimError>;
-    /// [`Plant::measure`] written into `kin`, which a plant may fill in place
-    /// (no copy of the ~1 kB record); on an error `kin` is meaningless.
-    fn measure_into(&self, t: f64, x: &[f64], kin: &mut GraspKinematics) -> Result<(), SimError> {
-        *kin = self.measure(t, x)?;
-        Ok(())
-    }
-    /// [`Plant::measure_into`] and [`Plant::holds`] at once (a plant may share
-    /// their work); returns whether the object is held.
-    fn measure_holding_into(&self, t: f64, x: &[f64], kin: &mut GraspKinematics) -> Result<bool, SimError> {
-        self.measure_into(t, x, kin)?;
-        Ok(self.holds(x))
-    }
-    /// Fills in what [`Plant::measure_into`] may leave out of `kin` (NaN)
-    /// because neither the dynamics nor the controller read it: the joint
-    /// angles `q_i` and the link angles φ. Called only where a sample is
-    /// recorded (the integrators, before an observer sees the step).
-    fn record_joint_angles(&self, _x: &[f64], _kin: &mut GraspKinematics) {}
+    /// What a controller measures at state `x` (joint encoders and the object
+    /// pose), as the rigid-grasp kinematics built from them, written into
+    /// `kin` (in place: no copy of the ~1 kB record); returns whether the
+    /// object is held (some pad touches it and both pads are on their faces;
+    /// always on the rigid grasp), a function of the state alone, so the closed
+    /// loop stays a plain ODE. On an error `kin` is meaningless.
+    fn measure(&self, t: f64, x: &[f64], kin: &mut GraspKinematics) -> Result<bool, SimError>;
     /// The stiff forces of this plant linearised at `x`, for linearly implicit
     /// integrators ([`stiff`]); None when the plant has none (the default).
     fn stiff_forces(&self, _x: &[f64]) -> Option<stiff::StiffForces> {
@@ -105,16 +92,19 @@ pub trait Plant {
     fn derivative(&self, t: f64, x: &[f64], kin: &GraspKinematics, tau: &Vector6<f64>, dxdt: &mut [f64], out: &mut PlantOutputs) -> Result<(), SimError>;
     /// Total mechanical energy (arms and object, kinetic plus potential), J.
     fn energy(&self, x: &[f64]) -> Result<f64, SimError>;
-    /// Whether the object is held at state `x`: some pad touches it and both
-    /// pads are on their faces. Always true on the rigid grasp. A function of
-    /// the state alone, so the closed loop stays a plain ODE.
-    fn holds(&self, _x: &[f64]) -> bool {
-        true
-    }
     /// The arms' true joint angles and rates `(q_i, q̇_i)` at state `x` with
     /// measurement `kin` (what encoders read). On the rigid grasp these are
     /// `kin`'s; a plant whose arms move apart from the object overrides this.
     fn joint_state(&self, _x: &[f64], kin: &GraspKinematics) -> ([Vector3<f64>; 2], [Vector3<f64>; 2]) {
-        (kin.q, kin.q_dot)
+        (kin.q(), kin.q_dot)
+    }
+}
+
+impl GraspKinematics {
+    /// The measurement of `plant` at state `x` ([`Plant::measure`]) as a new record.
+    pub fn measured<P: Plant + ?Sized>(plant: &P, t: f64, x: &[f64]) -> Result<Self, SimError> {
+        let mut kin = Self::default();
+        plant.measure(t, x, &mut kin)?;
+        Ok(kin)
     }
 }

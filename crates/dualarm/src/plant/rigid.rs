@@ -24,18 +24,14 @@ pub struct RigidGrasp {
 }
 
 /// Converts an arm's wrench on the object `w = (F_x, F_y, M_z)` to the paper's
-/// `(f_i, λ_i, μ_i)`: `f_i = −(−1)^i F·u`, `λ_i = −F·n`, `μ_i = M_z`.
-pub fn paper_wrench(idx: usize, theta: f64, w: &Vector3<f64>) -> ContactWrench {
-    paper_wrench_sc(idx, SinCos::of(theta), w)
-}
-
-/// [`paper_wrench`] from θ's sine and cosine.
-pub fn paper_wrench_sc(idx: usize, theta: SinCos, w: &Vector3<f64>) -> ContactWrench {
+/// `(f_i, λ_i, n_i)`: `f_i = −(−1)^i F·u`, `λ_i = −F·n`, `n_i = M_z`, for θ
+/// with sine and cosine `theta`.
+pub fn paper_wrench(idx: usize, theta: SinCos, w: &Vector3<f64>) -> ContactWrench {
     let (s, c) = (theta.sin, theta.cos);
     let u = Vector2::new(c, s);
     let n = Vector2::new(-s, c);
     let f = Vector2::new(w.x, w.y);
-    ContactWrench { f: -side_sign(idx) * f.dot(&u), lambda: -f.dot(&n), mu: w.z }
+    ContactWrench { f: -side_sign(idx) * f.dot(&u), lambda: -f.dot(&n), n: w.z }
 }
 
 fn split6(v: &Vector6<f64>) -> [Vector3<f64>; 2] {
@@ -61,28 +57,17 @@ impl RigidGrasp {
         Ok(kin)
     }
 
-    /// [`RigidGrasp::kinematics`] written into `kin` (on an error `kin` is meaningless).
+    /// [`RigidGrasp::kinematics`] written into `kin` (on an error `kin` is
+    /// meaningless): the inverse kinematics' link trig, the joint angles
+    /// computed when asked ([`GraspKinematics::q`]).
     #[inline]
     pub fn kinematics_into(&self, z: &Vector3<f64>, z_dot: &Vector3<f64>, kin: &mut GraspKinematics) -> Result<(), PoseError> {
         if !(z.iter().chain(z_dot.iter()).all(|v| v.is_finite())) {
             return Err(PoseError::NonFinite { what: "object state" });
         }
         let theta = SinCos::of(z.z);
-        let angles = self.model.link_angles(z, theta)?;
-        kin.set_from_angles(&self.model, z, z_dot, &angles, theta, self.sigma_threshold)
-    }
-
-    /// [`RigidGrasp::kinematics_into`] without the joint angles: `kin.q` and
-    /// the link angles φ are left NaN ([`DualArm::link_trig`]); the hot path,
-    /// completed by [`Plant::record_joint_angles`] where a sample is kept.
-    #[inline]
-    pub fn motion_into(&self, z: &Vector3<f64>, z_dot: &Vector3<f64>, kin: &mut GraspKinematics) -> Result<(), PoseError> {
-        if !(z.iter().chain(z_dot.iter()).all(|v| v.is_finite())) {
-            return Err(PoseError::NonFinite { what: "object state" });
-        }
-        let theta = SinCos::of(z.z);
-        let angles = self.model.link_trig(z, theta)?;
-        kin.set_from_angles(&self.model, z, z_dot, &angles, theta, self.sigma_threshold)
+        let ik = self.model.grasp_ik(z, theta)?;
+        kin.set_from_grasp_ik(&self.model, z, z_dot, &ik, theta, self.sigma_threshold)
     }
 
     /// Forward dynamics at the kinematic state `kin` under `tau`: returns z̈ and
@@ -96,7 +81,7 @@ impl RigidGrasp {
         let mut bias = [Vector3::zeros(); 2];
         for i in 0..2 {
             let arm = &self.model.arms[i];
-            let ang = &kin.angles[i];
+            let ang = &kin.link_trig[i];
             h[i] = arm.mass_matrix_at(ang);
             // C_i q̇_i + G_i
             bias[i] = arm.coriolis_torque_at(ang, &kin.q_dot[i]) + arm.gravity_torque_at(ang);
@@ -126,27 +111,11 @@ impl Plant for RigidGrasp {
         Ok(())
     }
 
-    fn measure(&self, t: f64, x: &[f64]) -> Result<GraspKinematics, SimError> {
+    fn measure(&self, t: f64, x: &[f64], kin: &mut GraspKinematics) -> Result<bool, SimError> {
         let z = Vector3::new(x[0], x[1], x[2]);
         let z_dot = Vector3::new(x[3], x[4], x[5]);
-        self.kinematics(&z, &z_dot).map_err(|cause| SimError { t, cause })
-    }
-
-    fn measure_into(&self, t: f64, x: &[f64], kin: &mut GraspKinematics) -> Result<(), SimError> {
-        let z = Vector3::new(x[0], x[1], x[2]);
-        let z_dot = Vector3::new(x[3], x[4], x[5]);
-        self.motion_into(&z, &z_dot, kin).map_err(|cause| SimError { t, cause })
-    }
-
-    fn record_joint_angles(&self, _x: &[f64], kin: &mut GraspKinematics) {
-        // the same arithmetic as the full inverse kinematics, so q is what `measure` gives
-        if let Ok(angles) = self.model.link_angles(&kin.z, kin.theta) {
-            for i in 0..2 {
-                kin.q[i] = angles[i].q;
-                kin.angles[i].q = angles[i].q;
-                kin.angles[i].phi = angles[i].phi;
-            }
-        }
+        self.kinematics_into(&z, &z_dot, kin).map_err(|cause| SimError { t, cause })?;
+        Ok(true)
     }
 
     fn derivative(&self, t: f64, _x: &[f64], kin: &GraspKinematics, tau: &Vector6<f64>, dxdt: &mut [f64], out: &mut PlantOutputs) -> Result<(), SimError> {
@@ -156,12 +125,12 @@ impl Plant for RigidGrasp {
         }
         dxdt[..3].copy_from_slice(kin.z_dot.as_slice());
         dxdt[3..6].copy_from_slice(z_ddot.as_slice());
-        let theta = kin.theta;
+        let theta = kin.theta_sin_cos;
         out.z_ddot = z_ddot;
         out.resultant = Vector3::zeros();
         for i in 0..2 {
-            out.wrench[i] = paper_wrench_sc(i, theta, &w[i]);
-            out.resultant += self.model.grasp.contact_map_sc(i, theta).transpose() * w[i];
+            out.wrench[i] = paper_wrench(i, theta, &w[i]);
+            out.resultant += self.model.grasp.contact_map(i, theta).transpose() * w[i];
         }
         Ok(())
     }
@@ -171,9 +140,10 @@ impl Plant for RigidGrasp {
         let z_dot = Vector3::new(x[3], x[4], x[5]);
         let kin = self.kinematics(&z, &z_dot).map_err(|cause| SimError { t: f64::NAN, cause })?;
         let mut e = self.model.object.energy(z.y, &z_dot);
+        let q = kin.q();
         for i in 0..2 {
             let arm = &self.model.arms[i];
-            e += arm.kinetic_energy(&kin.q[i], &kin.q_dot[i]) + arm.potential_energy(&kin.q[i]);
+            e += arm.kinetic_energy(&q[i], &kin.q_dot[i]) + arm.potential_energy(&q[i]);
         }
         Ok(e)
     }

@@ -10,11 +10,11 @@
 //! ```
 //!
 //! J is the system's own approximation of the stiff part of ∂f/∂x at the
-//! step's start ([`System::prepare_implicit`]); with J = 0 the method is
+//! step's start ([`LinearlyImplicit::prepare_implicit`]); with J = 0 the method is
 //! Heun's (explicit trapezoidal) rule. Two evaluations and one factorisation a
 //! step; preallocated buffers: after [`Ros2::new`] stepping never allocates.
 
-use super::{Observer, System};
+use super::{LinearlyImplicit, Observer, System};
 use crate::error::SimError;
 
 /// γ = 1 + 1/√2.
@@ -35,7 +35,7 @@ impl Ros2 {
     }
 
     /// One step `x(t) → x(t + dt)`.
-    pub fn step<S: System>(&mut self, system: &mut S, t: f64, x: &mut [f64], dt: f64) -> Result<(), SimError> {
+    pub fn step<S: LinearlyImplicit>(&mut self, system: &mut S, t: f64, x: &mut [f64], dt: f64) -> Result<(), SimError> {
         self.step_observed(system, t, x, dt, &mut ())
     }
 
@@ -43,20 +43,21 @@ impl Ros2 {
     /// stepping (the end of a run: [`super::simulate_with`]).
     pub fn observe_at<S: System, O: Observer<S>>(&mut self, system: &mut S, t: f64, x: &[f64], observer: &mut O) -> Result<(), SimError> {
         system.derivative(t, x, &mut self.k1)?;
-        if observer.wants_outputs() {
-            system.complete_outputs(t, x);
-        }
         observer.observe(t, x, system);
         Ok(())
     }
 
     /// One step, handing `(t, x)` to `observer` right after the first evaluation.
-    pub fn step_observed<S: System, O: Observer<S>>(&mut self, system: &mut S, t: f64, x: &mut [f64], dt: f64, observer: &mut O) -> Result<(), SimError> {
+    pub fn step_observed<S: LinearlyImplicit, O: Observer<S>>(
+        &mut self,
+        system: &mut S,
+        t: f64,
+        x: &mut [f64],
+        dt: f64,
+        observer: &mut O,
+    ) -> Result<(), SimError> {
         debug_assert_eq!(x.len(), self.k1.len());
         system.derivative(t, x, &mut self.k1)?;
-        if observer.wants_outputs() {
-            system.complete_outputs(t, x);
-        }
         observer.observe(t, x, system);
         system.prepare_implicit(t, x, GAMMA * dt)?;
         system.solve_implicit(&mut self.k1);

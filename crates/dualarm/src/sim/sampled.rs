@@ -41,6 +41,7 @@ pub struct HeldTorque<P> {
     /// τ, N m (arm 1's three joints, then arm 2's).
     pub tau: Vector6<f64>,
     kin: GraspKinematics,
+    held: bool,
     out: PlantOutputs,
 }
 
@@ -49,7 +50,7 @@ impl<P: Plant> System for HeldTorque<P> {
         self.plant.state_dim()
     }
     fn derivative(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), SimError> {
-        self.plant.measure_into(t, x, &mut self.kin)?;
+        self.held = self.plant.measure(t, x, &mut self.kin)?;
         self.out = PlantOutputs::default();
         self.plant.derivative(t, x, &self.kin, &self.tau, dxdt, &mut self.out)
     }
@@ -72,7 +73,7 @@ impl<P: Plant> PlantStepper<P> {
     pub fn new(plant: P, step: Step) -> Self {
         let n = plant.state_dim();
         Self {
-            system: HeldTorque { plant, tau: Vector6::zeros(), kin: GraspKinematics::default(), out: PlantOutputs::default() },
+            system: HeldTorque { plant, tau: Vector6::zeros(), kin: GraspKinematics::default(), held: true, out: PlantOutputs::default() },
             rk: Rk4::new(n),
             dt: step.dt,
             substeps: step.substeps.max(1),
@@ -146,10 +147,9 @@ impl<P: Plant> PlantStepper<P> {
         let r = self.system.derivative(t, x, &mut dx);
         self.scratch = dx;
         r?;
-        self.system.plant.record_joint_angles(x, &mut self.system.kin);
         let kin = &self.system.kin;
         let (q, q_dot) = self.system.plant.joint_state(x, kin);
-        Ok(Observation { t, q, q_dot, z: kin.z, z_dot: kin.z_dot, wrench: self.system.out.wrench, held: self.system.out.held && self.system.plant.holds(x) })
+        Ok(Observation { t, q, q_dot, z: kin.z, z_dot: kin.z_dot, wrench: self.system.out.wrench, held: self.system.out.held && self.system.held })
     }
 
     /// One period: [`PlantStepper::advance`], then the observation at its end

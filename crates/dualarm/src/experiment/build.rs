@@ -1,244 +1,29 @@
-//! From a validated [`Scenario`] to a runnable closed loop, and running it.
+//! From a [`Scenario`] to an [`Experiment`]: every key validated where it
+//! enters, the plant, the controller and the path assembled, the step chosen.
 
 use nalgebra::{Vector2, Vector3, Vector6};
 
+use super::{recorded_samples, AnyController, AnyPlant, Experiment, Loop, MAX_RECORDED_SAMPLES, MAX_STEPS};
 use crate::actuators::Actuators;
 use crate::arm::{Arm, Link};
 use crate::closed_loop::ClosedLoop;
 use crate::control::adaptive::{AdaptiveController, NetworkPart};
 use crate::control::computed_torque::ComputedTorque;
-use crate::control::discrete::DiscreteController;
 use crate::control::rbf::RbfNetwork;
 use crate::control::squeeze::{Squeeze, SqueezeLaw};
 use crate::control::update_law::UpdateLaw;
-use crate::control::{ControlOutputs, Controller, Gains, Passive};
+use crate::control::{Gains, Passive};
 use crate::error::{finite, positive, ParamError, SimError};
-use crate::model::{DualArm, GraspKinematics};
+use crate::model::DualArm;
 use crate::object::Object;
 use crate::plant::friction::FrictionPlant;
 use crate::plant::rigid::RigidGrasp;
-use crate::plant::{Plant, PlantOutputs};
-use crate::record::{Sample, Summary};
 use crate::sampled_loop::SampledLoop;
 use crate::scenario::{ArmSpec, ControllerKind, NominalArm, PlantKind, Scenario};
 use crate::sensors::Sensors;
-use crate::sim::sampled::PlantStepper;
-use crate::sim::step::{choose_step, Step};
-use crate::sim::{simulate_with, step_count, Integrator, Observer, Stage, System};
-use crate::trajectory::{Quintic, Reference};
-
-/// Any plant a scenario can name (enum dispatch keeps the loop monomorphic).
-#[derive(Debug, Clone)]
-pub enum AnyPlant {
-    /// The rigid grasp.
-    Rigid(RigidGrasp),
-    /// Finger pads with friction.
-    Friction(FrictionPlant),
-}
-
-impl Plant for AnyPlant {
-    fn state_dim(&self) -> usize {
-        match self {
-            AnyPlant::Rigid(p) => p.state_dim(),
-            AnyPlant::Friction(p) => p.state_dim(),
-        }
-    }
-    fn initial_state(&self, z0: &Vector3<f64>, x: &mut [f64]) -> Result<(), SimError> {
-        match self {
-            AnyPlant::Rigid(p) => p.initial_state(z0, x),
-            AnyPlant::Friction(p) => p.initial_state(z0, x),
-        }
-    }
-    fn measure(&self, t: f64, x: &[f64]) -> Result<GraspKinematics, SimError> {
-        match self {
-            AnyPlant::Rigid(p) => p.measure(t, x),
-            AnyPlant::Friction(p) => p.measure(t, x),
-        }
-    }
-    fn measure_into(&self, t: f64, x: &[f64], kin: &mut GraspKinematics) -> Result<(), SimError> {
-        match self {
-            AnyPlant::Rigid(p) => p.measure_into(t, x, kin),
-            AnyPlant::Friction(p) => p.measure_into(t, x, kin),
-        }
-    }
-    fn measure_holding_into(&self, t: f64, x: &[f64], kin: &mut GraspKinematics) -> Result<bool, SimError> {
-        match self {
-            AnyPlant::Rigid(p) => p.measure_holding_into(t, x, kin),
-            AnyPlant::Friction(p) => p.measure_holding_into(t, x, kin),
-        }
-    }
-    fn stiff_forces(&self, x: &[f64]) -> Option<crate::plant::stiff::StiffForces> {
-        match self {
-            AnyPlant::Rigid(p) => p.stiff_forces(x),
-            AnyPlant::Friction(p) => p.stiff_forces(x),
-        }
-    }
-    fn record_joint_angles(&self, x: &[f64], kin: &mut GraspKinematics) {
-        match self {
-            AnyPlant::Rigid(p) => p.record_joint_angles(x, kin),
-            AnyPlant::Friction(p) => p.record_joint_angles(x, kin),
-        }
-    }
-    fn derivative(&self, t: f64, x: &[f64], kin: &GraspKinematics, tau: &Vector6<f64>, dxdt: &mut [f64], out: &mut PlantOutputs) -> Result<(), SimError> {
-        match self {
-            AnyPlant::Rigid(p) => p.derivative(t, x, kin, tau, dxdt, out),
-            AnyPlant::Friction(p) => p.derivative(t, x, kin, tau, dxdt, out),
-        }
-    }
-    fn holds(&self, x: &[f64]) -> bool {
-        match self {
-            AnyPlant::Rigid(p) => p.holds(x),
-            AnyPlant::Friction(p) => p.holds(x),
-        }
-    }
-    fn energy(&self, x: &[f64]) -> Result<f64, SimError> {
-        match self {
-            AnyPlant::Rigid(p) => p.energy(x),
-            AnyPlant::Friction(p) => p.energy(x),
-        }
-    }
-    fn joint_state(&self, x: &[f64], kin: &GraspKinematics) -> ([Vector3<f64>; 2], [Vector3<f64>; 2]) {
-        match self {
-            AnyPlant::Rigid(p) => p.joint_state(x, kin),
-            AnyPlant::Friction(p) => p.joint_state(x, kin),
-        }
-    }
-}
-
-/// Any controller a scenario can name.
-// one value per run, matched in the hot loop: kept inline, not boxed
-#[allow(clippy::large_enum_variant)]
-#[derive(Debug, Clone)]
-pub enum AnyController {
-    /// Eq. (19) or one of its reductions.
-    Adaptive(AdaptiveController),
-    /// Exact-model computed torque.
-    ComputedTorque(ComputedTorque),
-    /// τ = 0.
-    Passive(Passive),
-}
-
-impl Controller for AnyController {
-    fn state_dim(&self) -> usize {
-        match self {
-            AnyController::Adaptive(c) => c.state_dim(),
-            AnyController::ComputedTorque(c) => c.state_dim(),
-            AnyController::Passive(c) => c.state_dim(),
-        }
-    }
-    fn initial_state(&self, x: &mut [f64]) {
-        match self {
-            AnyController::Adaptive(c) => c.initial_state(x),
-            AnyController::ComputedTorque(c) => c.initial_state(x),
-            AnyController::Passive(c) => c.initial_state(x),
-        }
-    }
-    fn control(&mut self, t: f64, kin: &GraspKinematics, r: &Reference, state: &[f64], dstate: &mut [f64]) -> ControlOutputs {
-        match self {
-            AnyController::Adaptive(c) => c.control(t, kin, r, state, dstate),
-            AnyController::ComputedTorque(c) => c.control(t, kin, r, state, dstate),
-            AnyController::Passive(c) => c.control(t, kin, r, state, dstate),
-        }
-    }
-    fn weight_norm(&self, state: &[f64]) -> f64 {
-        match self {
-            AnyController::Adaptive(c) => c.weight_norm(state),
-            AnyController::ComputedTorque(c) => c.weight_norm(state),
-            AnyController::Passive(c) => c.weight_norm(state),
-        }
-    }
-    fn weight_count(&self) -> usize {
-        match self {
-            AnyController::Adaptive(c) => c.weight_count(),
-            AnyController::ComputedTorque(c) => c.weight_count(),
-            AnyController::Passive(c) => c.weight_count(),
-        }
-    }
-    fn project_state(&self, state: &mut [f64]) {
-        match self {
-            AnyController::Adaptive(c) => c.project_state(state),
-            AnyController::ComputedTorque(c) => c.project_state(state),
-            AnyController::Passive(c) => c.project_state(state),
-        }
-    }
-    fn weights_rank_one(&self) -> bool {
-        match self {
-            AnyController::Adaptive(c) => c.weights_rank_one(),
-            AnyController::ComputedTorque(c) => c.weights_rank_one(),
-            AnyController::Passive(c) => c.weights_rank_one(),
-        }
-    }
-    fn control_factored(&mut self, t: f64, kin: &GraspKinematics, r: &Reference, state: &[f64], dstate: &mut [f64], stage: Stage) -> ControlOutputs {
-        match self {
-            AnyController::Adaptive(c) => c.control_factored(t, kin, r, state, dstate, stage),
-            AnyController::ComputedTorque(c) => c.control_factored(t, kin, r, state, dstate, stage),
-            AnyController::Passive(c) => c.control_factored(t, kin, r, state, dstate, stage),
-        }
-    }
-    fn zero_stage_rate(&mut self, stage: usize) {
-        match self {
-            AnyController::Adaptive(c) => c.zero_stage_rate(stage),
-            AnyController::ComputedTorque(c) => c.zero_stage_rate(stage),
-            AnyController::Passive(c) => c.zero_stage_rate(stage),
-        }
-    }
-    fn advance_weights(&self, w: &mut [f64], dt: f64) {
-        match self {
-            AnyController::Adaptive(c) => c.advance_weights(w, dt),
-            AnyController::ComputedTorque(c) => c.advance_weights(w, dt),
-            AnyController::Passive(c) => c.advance_weights(w, dt),
-        }
-    }
-}
-
-/// The closed loop a scenario describes.
-pub type Loop = ClosedLoop<AnyPlant, AnyController>;
-
-/// The sampled-data loop a scenario with `controller.rate` describes.
-pub type DigitalLoop = SampledLoop<AnyPlant, AnyController>;
-
-/// A validated, ready-to-run experiment.
-#[derive(Debug, Clone)]
-pub struct Experiment {
-    /// The scenario it was built from.
-    pub scenario: Scenario,
-    /// The plant's (true) model.
-    pub model: DualArm,
-    /// The controller's nominal model.
-    pub nominal: DualArm,
-    /// Plant, controller and path.
-    pub system: Loop,
-    /// The initial closed-loop state.
-    pub x0: Vec<f64>,
-    /// The plant's RK4 step, s.
-    pub dt: f64,
-    /// Number of steps (of the continuous loop), or of control periods (with
-    /// `controller.rate`): the number of samples a full run records.
-    pub steps: usize,
-    /// The step and where it came from (`sim.dt`, or chosen).
-    pub step: Step,
-    /// The sampled-data loop, with `controller.rate`; None: the continuous loop `system`.
-    pub digital: Option<DigitalLoop>,
-    /// Record every k-th step and the last (`sim.record_every`, 1 when omitted).
-    pub record_every: usize,
-    /// The integrator (`sim.integrator`).
-    pub integrator: Integrator,
-}
-
-/// The most steps a run may take (`sim.duration / sim.dt`): about an hour of
-/// wall time for the reference model on one core.
-pub const MAX_STEPS: u64 = 1_000_000_000;
-
-/// The most samples a run may record (about 11 GB of `timeseries.csv` at
-/// 1.1 kB a row): more is refused, naming `sim.record_every`.
-pub const MAX_RECORDED_SAMPLES: u64 = 10_000_000;
-
-/// Samples recorded by a run of `steps` steps recording every `every`-th:
-/// steps 0, k, 2k, ... and the end.
-pub fn recorded_samples(steps: usize, every: usize) -> usize {
-    let every = every.max(1);
-    steps / every + 1 + (steps % every).min(1)
-}
+use crate::sim::step::choose_step;
+use crate::sim::{step_count, Integrator, System};
+use crate::trajectory::Quintic;
 
 /// The step count and recording interval of `sim`, refused with the key when
 /// a run could not meet them (too many steps, or too many recorded rows).
@@ -568,76 +353,4 @@ pub enum BuildError {
         /// `field = value (reference r)` of the most suspect parameters.
         suspects: String,
     },
-}
-
-impl Experiment {
-    /// Runs the whole experiment, handing every step (or control period) to
-    /// `observer`. On a numerical failure the observer has seen every step before it.
-    pub fn run<O: Observer<Loop>>(&mut self, observer: &mut O) -> Result<(), SimError> {
-        let mut x = self.x0.clone();
-        match &mut self.digital {
-            None => simulate_with(self.integrator, &mut self.system, &mut x, 0.0, self.dt, self.steps, observer),
-            Some(d) => {
-                let np = self.system.plant_dim();
-                d.run(&mut x[..np], self.steps, observer)
-            }
-        }
-    }
-
-    /// The control period, s: 1/`controller.rate`, or the step of the continuous loop.
-    pub fn control_period(&self) -> f64 {
-        self.step.substeps as f64 * self.step.dt
-    }
-
-    /// The plant alone, advanced one control period at a time under a held τ
-    /// ([`PlantStepper`]; `step.substeps` RK4 sub-steps of `dt`). Its state
-    /// starts as `x0[..system.plant_dim()]`.
-    pub fn plant_stepper(&self) -> PlantStepper<AnyPlant> {
-        PlantStepper::new(self.system.plant.clone(), self.step)
-    }
-
-    /// The scenario's controller stepped at the control period, from its
-    /// initial state ([`DiscreteController`]).
-    pub fn discrete_controller(&self) -> DiscreteController<AnyController> {
-        DiscreteController::new(self.system.controller.clone(), self.system.trajectory, self.control_period())
-    }
-
-    /// An empty summary for this experiment's run ([`Summary::start`]),
-    /// counting each joint's saturated samples when the drives have a torque limit.
-    pub fn summary_start(&self) -> Summary {
-        let limit = self.digital.as_ref().filter(|d| d.actuators.has_torque_limit()).map(|d| (*d.actuators.torque_limit()).into());
-        Summary::start().with_torque_limit(limit)
-    }
-
-    /// The summary of a run's samples ([`Experiment::summary_start`], then each sample).
-    pub fn summarise(&self, samples: &[Sample]) -> Summary {
-        let mut s = self.summary_start();
-        for row in samples {
-            s.add(row);
-        }
-        s.finish()
-    }
-
-    /// One line on the integration for a run's header: "3000 steps of 0.001 s",
-    /// with where the step came from when it was chosen from the pads' bound,
-    /// and the control rate with its sub-steps.
-    pub fn describe_steps(&self) -> String {
-        use crate::sim::step::StepSource;
-        let source = match self.step.source {
-            StepSource::PlantRule(_) => format!(" ({})", self.step.source.describe()),
-            _ => String::new(),
-        };
-        match &self.digital {
-            None => format!("{} steps of {} s{source}", self.steps, self.dt),
-            Some(_) => format!(
-                "controller at {} Hz: {} periods of {} s, plant {} RK4 sub-steps of {} s{}",
-                self.scenario.controller.rate.unwrap_or(0.0),
-                self.steps,
-                self.control_period(),
-                self.step.substeps,
-                self.dt,
-                if source.is_empty() && self.step.source == StepSource::Given { " (sim.dt)".into() } else { source }
-            ),
-        }
-    }
 }
