@@ -87,7 +87,7 @@ pub const KEYS: &[Key] = &[
         optional: true,
     },
     key("controller.friction_margin", "", "m in [0, 1): the auto squeezes keep |lambda_i| <= (1 - m) mu f_i (\"auto\": and |mu_i| <= (1 - m) w f_i)"),
-    opt("sim.dt", "s", "fixed RK4 step of the plant; omitted: chosen (1e-3 on the rigid grasp; on the pads FrictionPlant::suggested_step; with controller.rate a divisor of the period)"),
+    opt("sim.dt", "s", "fixed RK4 step of the plant; omitted: chosen (1e-3 on the rigid grasp; on the pads PadPlant::suggested_step; with controller.rate a divisor of the period)"),
     key("sim.duration", "s", "simulated time"),
     key("sim.initial_offset", "m, m, rad", "the plant starts at z_d(0) + this offset, at rest"),
     Key { path: "sim.record_every", unit: "", meaning: "record every k-th step in timeseries.csv (and the last, t = duration); omitted: every step", optional: true },

@@ -13,7 +13,7 @@ use crate::control::nominal::Variant;
 use crate::control::squeeze::Squeeze;
 use crate::control::update_law::AdaptationSpec;
 use crate::model::Elbow;
-use crate::plant::pad::PadLaw;
+use crate::plant::pad_law::PadLaw;
 use crate::sensors::SensorSpec;
 
 /// One experiment, fully described.

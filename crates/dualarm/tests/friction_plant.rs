@@ -6,8 +6,8 @@
 use dualarm::closed_loop::ClosedLoop;
 use dualarm::control::{ControlOutputs, Controller};
 use dualarm::model::GraspKinematics;
-use dualarm::plant::friction::FrictionPlant;
-use dualarm::plant::pad::PadLaw;
+use dualarm::plant::pad_law::PadLaw;
+use dualarm::plant::pad_plant::PadPlant;
 use dualarm::plant::{Plant, PlantOutputs};
 use dualarm::scenario::PlantKind;
 use dualarm::sim::simulate;
@@ -30,9 +30,9 @@ impl Controller for Constant {
     fn project_state(&self, _state: &mut [f64]) {}
 }
 
-fn plant(pad: PadLaw) -> (FrictionPlant, Vec<f64>) {
+fn plant(pad: PadLaw) -> (PadPlant, Vec<f64>) {
     let sc = Scenario::default();
-    let p = FrictionPlant::new(sc.dual_arm().unwrap(), pad, 1e-3);
+    let p = PadPlant::new(sc.dual_arm().unwrap(), pad, 1e-3);
     let mut x = vec![0.0; p.state_dim()];
     p.initial_state(&Vector3::from(sc.trajectory.start), &mut x).unwrap();
     (p, x)
@@ -40,7 +40,7 @@ fn plant(pad: PadLaw) -> (FrictionPlant, Vec<f64>) {
 
 /// The torques that hold the arms still against gravity and the pads' forces at `x`:
 /// `τ_i = G_i + Σ_j J_cijᵀ F_ij`.
-fn balancing_torques(p: &FrictionPlant, x: &[f64]) -> Vector6<f64> {
+fn balancing_torques(p: &PadPlant, x: &[f64]) -> Vector6<f64> {
     let contacts = p.contacts(x);
     let mut tau = Vector6::zeros();
     for i in 0..2 {
@@ -90,12 +90,12 @@ fn energy_is_conserved_without_damping() {
     let kin = dualarm::GraspKinematics::measured(&p, 0.0, &x0).unwrap();
     let jbt = p.model().grasp.force_jacobian_t(dualarm::linalg::SinCos::of(x0[8]), &kin.j);
     tau += jbt * (p.model().grasp.internal_force() * pad.preload * 2f64.sqrt());
-    let elastic = |p: &FrictionPlant, x: &[f64]| {
+    let elastic = |p: &PadPlant, x: &[f64]| {
         let c = p.contacts(x);
         (0..4).map(|k| p.pad().energy(c[k / 2][k % 2].penetration, x[18 + k])).sum::<f64>()
     };
     let work = |x: &[f64]| (0..6).map(|k| tau[k] * x[k]).sum::<f64>();
-    let total = |p: &FrictionPlant, x: &[f64]| p.energy(x).unwrap() - work(x);
+    let total = |p: &PadPlant, x: &[f64]| p.energy(x).unwrap() - work(x);
     let e0 = total(&p, &x0);
     let sc = Scenario::default();
     let sys = ClosedLoop::new(p, Constant(tau), sc.quintic().unwrap());
@@ -104,7 +104,7 @@ fn energy_is_conserved_without_damping() {
         let mut sys = sys.clone();
         let mut x = x0.clone();
         let (mut drift, mut swing, mut scale): (f64, f64, f64) = (0.0, 0.0, 0.0);
-        let mut obs = |_t: f64, x: &[f64], s: &ClosedLoop<FrictionPlant, Constant>| {
+        let mut obs = |_t: f64, x: &[f64], s: &ClosedLoop<PadPlant, Constant>| {
             drift = drift.max((total(&s.plant, x) - e0).abs());
             swing = swing.max((x[0] - x0[0]).abs());
             scale = scale.max(elastic(&s.plant, x));

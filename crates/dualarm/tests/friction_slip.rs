@@ -11,8 +11,8 @@ use dualarm::arm::Link;
 use dualarm::closed_loop::ClosedLoop;
 use dualarm::control::{ControlOutputs, Controller};
 use dualarm::model::{DualArm, GraspKinematics};
-use dualarm::plant::friction::FrictionPlant;
-use dualarm::plant::pad::PadLaw;
+use dualarm::plant::pad_law::PadLaw;
+use dualarm::plant::pad_plant::PadPlant;
 use dualarm::sim::simulate;
 use dualarm::trajectory::Reference;
 use dualarm::Scenario;
@@ -56,11 +56,11 @@ fn max_slip(force: f64) -> f64 {
     }
     let model = sc.dual_arm().unwrap();
     let pad = PadLaw { friction: MU, preload: force, ..PadLaw::default() };
-    let plant = FrictionPlant::new(model.clone(), pad, 1e-3);
+    let plant = PadPlant::new(model.clone(), pad, 1e-3);
     let mut sys = ClosedLoop::new(plant, Press { model, force }, sc.quintic().unwrap());
     let mut x = sys.initial_state(&Vector3::from(sc.trajectory.start)).unwrap();
     let mut worst: f64 = 0.0;
-    let mut obs = |_t: f64, _x: &[f64], s: &ClosedLoop<FrictionPlant, Press>| {
+    let mut obs = |_t: f64, _x: &[f64], s: &ClosedLoop<PadPlant, Press>| {
         let p = s.outputs().unwrap().plant;
         worst = worst.max(p.slip[0].abs()).max(p.slip[1].abs());
     };

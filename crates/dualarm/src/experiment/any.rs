@@ -9,7 +9,7 @@ use crate::control::computed_torque::ComputedTorque;
 use crate::control::{ControlOutputs, Controller, Passive};
 use crate::error::SimError;
 use crate::model::GraspKinematics;
-use crate::plant::friction::FrictionPlant;
+use crate::plant::pad_plant::PadPlant;
 use crate::plant::rigid::RigidGrasp;
 use crate::plant::{Plant, PlantOutputs};
 use crate::sampled_loop::SampledLoop;
@@ -21,50 +21,50 @@ pub enum AnyPlant {
     /// The rigid grasp.
     Rigid(RigidGrasp),
     /// Finger pads with friction.
-    Friction(FrictionPlant),
+    Pads(PadPlant),
 }
 
 impl Plant for AnyPlant {
     fn state_dim(&self) -> usize {
         match self {
             AnyPlant::Rigid(p) => p.state_dim(),
-            AnyPlant::Friction(p) => p.state_dim(),
+            AnyPlant::Pads(p) => p.state_dim(),
         }
     }
     fn initial_state(&self, z0: &Vector3<f64>, x: &mut [f64]) -> Result<(), SimError> {
         match self {
             AnyPlant::Rigid(p) => p.initial_state(z0, x),
-            AnyPlant::Friction(p) => p.initial_state(z0, x),
+            AnyPlant::Pads(p) => p.initial_state(z0, x),
         }
     }
     fn measure(&self, t: f64, x: &[f64], kin: &mut GraspKinematics) -> Result<bool, SimError> {
         match self {
             AnyPlant::Rigid(p) => p.measure(t, x, kin),
-            AnyPlant::Friction(p) => p.measure(t, x, kin),
+            AnyPlant::Pads(p) => p.measure(t, x, kin),
         }
     }
     fn stiff_forces(&self, x: &[f64]) -> Option<crate::plant::stiff::StiffForces> {
         match self {
             AnyPlant::Rigid(p) => p.stiff_forces(x),
-            AnyPlant::Friction(p) => p.stiff_forces(x),
+            AnyPlant::Pads(p) => p.stiff_forces(x),
         }
     }
     fn derivative(&self, t: f64, x: &[f64], kin: &GraspKinematics, tau: &Vector6<f64>, dxdt: &mut [f64], out: &mut PlantOutputs) -> Result<(), SimError> {
         match self {
             AnyPlant::Rigid(p) => p.derivative(t, x, kin, tau, dxdt, out),
-            AnyPlant::Friction(p) => p.derivative(t, x, kin, tau, dxdt, out),
+            AnyPlant::Pads(p) => p.derivative(t, x, kin, tau, dxdt, out),
         }
     }
     fn energy(&self, x: &[f64]) -> Result<f64, SimError> {
         match self {
             AnyPlant::Rigid(p) => p.energy(x),
-            AnyPlant::Friction(p) => p.energy(x),
+            AnyPlant::Pads(p) => p.energy(x),
         }
     }
     fn joint_state(&self, x: &[f64], kin: &GraspKinematics) -> ([Vector3<f64>; 2], [Vector3<f64>; 2]) {
         match self {
             AnyPlant::Rigid(p) => p.joint_state(x, kin),
-            AnyPlant::Friction(p) => p.joint_state(x, kin),
+            AnyPlant::Pads(p) => p.joint_state(x, kin),
         }
     }
 }

@@ -16,7 +16,7 @@ use crate::control::{Gains, Passive};
 use crate::error::{finite, positive, ParamError, SimError};
 use crate::model::DualArm;
 use crate::object::Object;
-use crate::plant::friction::FrictionPlant;
+use crate::plant::pad_plant::PadPlant;
 use crate::plant::rigid::RigidGrasp;
 use crate::sampled_loop::SampledLoop;
 use crate::scenario::{ArmSpec, ControllerKind, NominalArm, PlantKind, Scenario};
@@ -246,7 +246,7 @@ impl Scenario {
             PlantKind::Rigid => AnyPlant::Rigid(RigidGrasp::new(model.clone(), self.plant.sigma_min)),
             PlantKind::Friction => {
                 self.plant.friction.validate("plant.friction")?;
-                AnyPlant::Friction(FrictionPlant::new(model.clone(), self.plant.friction, self.plant.sigma_min))
+                AnyPlant::Pads(PadPlant::new(model.clone(), self.plant.friction, self.plant.sigma_min))
             }
         };
         let squeeze = self.squeeze_law()?;
@@ -273,8 +273,8 @@ impl Scenario {
         self.check_finite_start(&system, &x0)?;
         let xp0 = &x0[..system.plant_dim()];
         let (bound, suggested) = match (&system.plant, sim.integrator) {
-            (AnyPlant::Friction(p), Integrator::Rk4) => (Some(p.stable_step(xp0)), Some(p.suggested_step(Integrator::Rk4, xp0))),
-            (AnyPlant::Friction(p), Integrator::Ros2) => (None, Some(p.suggested_step(Integrator::Ros2, xp0))),
+            (AnyPlant::Pads(p), Integrator::Rk4) => (Some(p.stable_step(xp0)), Some(p.suggested_step(Integrator::Rk4, xp0))),
+            (AnyPlant::Pads(p), Integrator::Ros2) => (None, Some(p.suggested_step(Integrator::Ros2, xp0))),
             (AnyPlant::Rigid(_), _) => (None, None),
         };
         if period.is_some() && sim.integrator != Integrator::Rk4 {

@@ -5,13 +5,13 @@
 //! * [`rigid::RigidGrasp`]: tips welded to the object, 3 DOF (docs/model.md#the-rigid-grasp-plant).
 //! * [`constrained`]: the same closed chain in 9 coordinates with 6 Lagrange
 //!   multipliers, an independent formulation used to check the first.
-//! * [`friction::FrictionPlant`]: arms and object as separate bodies held by
-//!   two compliant finger pads with Coulomb friction ([`pad`]): the grasp can
+//! * [`pad_plant::PadPlant`]: arms and object as separate bodies held by
+//!   two compliant finger pads with Coulomb friction ([`pad_law`]): the grasp can
 //!   slip or drop the object (docs/model.md#the-finger-pad-plant).
 
 pub mod constrained;
-pub mod friction;
-pub mod pad;
+pub mod pad_law;
+pub mod pad_plant;
 pub mod rigid;
 pub mod stiff;
 

@@ -17,7 +17,7 @@ pub enum StepSource {
     Given,
     /// Chosen: the reference step on a plant without a stiff contact.
     Reference,
-    /// Chosen by the plant's own step rule (`FrictionPlant::suggested_step`:
+    /// Chosen by the plant's own step rule (`PadPlant::suggested_step`:
     /// from its RK4 stability bound and accuracy, per integrator); the bound, s, when RK4.
     PlantRule(Option<f64>),
 }

@@ -5,7 +5,7 @@
 //! Each tip carries a flat pad of half-width w, perpendicular to the last
 //! link, with a contact point at each end: `c_ij = p_i + σ_j w t_i`, σ_j = ∓1,
 //! `t_i = (−sin φ_i, cos φ_i)` (φ_i the tip angle). Each point obeys the law of
-//! [`super::pad`] against the object's face i (at `s_i L/2` along u, `s_i` =
+//! [`super::pad_law`] against the object's face i (at `s_i L/2` along u, `s_i` =
 //! [`side_sign`]): penetration `δ = L/2 − s_i (c − o)·u`, tangential
 //! coordinate `η = (c − o)·n`, a contact only while `0 < δ < L/2` and
 //! `|η| ≤ h/2` (the point is on the face). The force on the object,
@@ -30,7 +30,7 @@
 
 use nalgebra::{Complex, DMatrix, Matrix2x3, SMatrix, SVector, Vector2, Vector3, Vector6};
 
-use super::pad::PadLaw;
+use super::pad_law::PadLaw;
 use super::rigid::paper_wrench;
 use super::stiff::StiffForces;
 use super::{Plant, PlantOutputs};
@@ -53,7 +53,7 @@ const ENDS: [f64; 2] = [-1.0, 1.0];
 
 /// The finger-pad plant.
 #[derive(Debug, Clone)]
-pub struct FrictionPlant {
+pub struct PadPlant {
     model: DualArm,
     pad: PadLaw,
     sigma_threshold: f64,
@@ -144,7 +144,7 @@ impl Bodies {
     }
 }
 
-impl FrictionPlant {
+impl PadPlant {
     /// A pad plant of `model` with the contact law `pad` (validated by the caller,
     /// [`PadLaw::validate`]); a pose with σ_min(J_i) < `sigma_threshold` ends the run.
     pub fn new(model: DualArm, pad: PadLaw, sigma_threshold: f64) -> Self {
@@ -166,7 +166,7 @@ impl FrictionPlant {
         self.contacts_at(x, &Bodies::new(&self.model, x))
     }
 
-    /// [`FrictionPlant::contacts`] from the state's link angles and tips, computed once.
+    /// [`PadPlant::contacts`] from the state's link angles and tips, computed once.
     fn contacts_at(&self, x: &[f64], bodies: &Bodies) -> [[ContactPoint; 2]; 2] {
         let v = View(x);
         let z = v.z();
@@ -235,7 +235,7 @@ impl FrictionPlant {
     }
 
     /// The rest state at the object pose `z0` with each pad pressed by the
-    /// preload (module docs of [`super::pad`]): the contact forces are the
+    /// preload (module docs of [`super::pad_law`]): the contact forces are the
     /// paper's minimum-norm support of the weight `E⁺ g_z` plus the internal
     /// force `N s` that gives the pads a mean normal force equal to the preload,
     /// each pad's force shared equally by its two ends; each tip sits that far
@@ -296,7 +296,7 @@ impl FrictionPlant {
     /// The step, s, for this plant under `integrator` from state `x` (the
     /// start), for a scenario that does not set `sim.dt`: RK4 takes the smaller
     /// of 1e-4 s (accurate for the default pads, docs/holding.md) and 0.9 of
-    /// its stability bound [`FrictionPlant::stable_step`] (allocates: set-up
+    /// its stability bound [`PadPlant::stable_step`] (allocates: set-up
     /// only); ROS2, which treats the pads implicitly and has no stability bound
     /// from them, takes 5e-4 s, where its trajectory stays within 1e-4 m of
     /// fine RK4 in the squeeze's onset and 1e-5 m after (README "Benchmarks").
@@ -393,7 +393,7 @@ pub fn rk4_stable_step(lambda: Complex<f64>) -> f64 {
     lo
 }
 
-impl Plant for FrictionPlant {
+impl Plant for PadPlant {
     fn state_dim(&self) -> usize {
         STATE_DIM
     }
