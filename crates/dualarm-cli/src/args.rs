@@ -3,6 +3,8 @@
 use std::path::PathBuf;
 
 use clap::Args;
+use dualarm_report::Window;
+use dualarm_study::source::ScenarioSource;
 
 /// Which scenario, and what to change in it.
 #[derive(Debug, Clone, Args)]
@@ -22,8 +24,31 @@ pub struct ScenarioArgs {
 }
 
 impl ScenarioArgs {
+    /// The scenario file (read once) and the overrides.
+    pub fn source(&self) -> Result<ScenarioSource, dualarm_io::ConfigError> {
+        ScenarioSource::new(self.scenario.as_deref(), &self.sets)
+    }
+
     /// The resolved scenario.
-    pub fn load(&self) -> Result<dualarm::Scenario, dualarm_io::scenario::ConfigError> {
-        dualarm_io::scenario::load(self.scenario.as_deref(), &self.sets)
+    pub fn load(&self) -> Result<dualarm::Scenario, dualarm_io::ConfigError> {
+        self.source()?.scenario()
     }
 }
+
+/// `--window T0,T1`, shared by `dualarm report`, `run` and `compare`.
+#[derive(Debug, Clone, Default, Args)]
+pub struct WindowArgs {
+    /// Draw the time plots over T0 ≤ t ≤ T1 only (s), e.g. `--window 2.06,3`
+    /// for the part after the path, which the start transient would otherwise scale.
+    #[arg(long, value_name = "T0,T1")]
+    pub window: Option<String>,
+}
+
+impl WindowArgs {
+    /// The window, checked: two finite numbers with T0 < T1.
+    pub fn parse(&self) -> Result<Option<Window>, dualarm_report::ReportError> {
+        self.window.as_deref().map(Window::parse).transpose()
+    }
+}
+
+pub use dualarm_io::scenario::enum_name;

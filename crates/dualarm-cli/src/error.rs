@@ -3,7 +3,7 @@
 //! (it writes its files and exits with code 1).
 
 use crate::output::OutputError;
-use dualarm_io::scenario::ConfigError;
+use dualarm_io::ConfigError;
 
 /// A configuration or output error.
 #[derive(Debug, thiserror::Error)]
@@ -16,7 +16,17 @@ pub enum CliError {
     Output(#[from] OutputError),
     /// Figures or report.html cannot be made from a folder.
     #[error(transparent)]
-    Report(#[from] crate::report::ReportError),
+    Report(#[from] dualarm_report::ReportError),
+}
+
+impl From<dualarm_study::StudyError> for CliError {
+    fn from(e: dualarm_study::StudyError) -> Self {
+        match e {
+            dualarm_study::StudyError::Config(e) => CliError::Config(e),
+            dualarm_study::StudyError::Output(e) => CliError::Output(e),
+            dualarm_study::StudyError::Report(e) => CliError::Report(e),
+        }
+    }
 }
 
 /// Exit code of a configuration or output error.

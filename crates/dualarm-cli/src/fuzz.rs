@@ -145,7 +145,7 @@ fn check_scenario(doc: &str, sets: &[String]) -> Result<(), TestCaseError> {
     let input = format!("{doc:?} --set {sets:?}");
     match dualarm_io::scenario::resolve(doc, "fuzz.toml", Some("fuzz"), sets) {
         Err(e) => check_message("resolve", &input, &e.to_string()),
-        Ok(s) => match crate::run::prepare(&s) {
+        Ok(s) => match dualarm_study::prepare(&s) {
             Err(e) => check_message("prepare", &input, &e.to_string()),
             Ok(_) => Ok(()),
         },
@@ -215,9 +215,10 @@ fn check_command_line(argv: &[String]) -> Result<(), TestCaseError> {
         Ok(c) => c,
     };
     let result: Result<(), String> = match &cli.command {
-        Command::Sweep(a) => crate::sweep::prepare(a).map(drop).map_err(|e| e.to_string()),
+        Command::Sweep(a) => crate::commands::sweep::prepare(a).map(drop).map_err(|e| e.to_string()),
         Command::Compare(a) => (|| {
-            use crate::commands::compare::{combinations, refuse_repeated_keys, Vary, MAX_COMPARE_RUNS};
+            use dualarm_io::grid::{combinations, refuse_repeated_keys, Vary};
+            use dualarm_study::compare::MAX_COMPARE_RUNS;
             let varies = a.varies.iter().map(|v| Vary::parse(v)).collect::<Result<Vec<_>, _>>()?;
             refuse_repeated_keys(&varies.iter().map(|v| v.key.clone()).collect::<Vec<_>>(), "--vary")?;
             let combos = combinations(&varies, MAX_COMPARE_RUNS)?;
@@ -250,7 +251,7 @@ fn the_known_hostile_inputs_are_answered() {
     for set in ["controller.rbf.nodes=10000000", "arms.left.links[0].mass=1e300", "object.mass=1e300", "object.mass=1e999", "sim=1", "plant.friction=5"] {
         let e = dualarm_io::scenario::resolve("", "t", None, &sets(&[set]))
             .map_err(|e| e.to_string())
-            .and_then(|s| crate::run::prepare(&s).map(drop).map_err(|e| e.to_string()));
+            .and_then(|s| dualarm_study::prepare(&s).map(drop).map_err(|e| e.to_string()));
         let key = set.split('=').next().unwrap_or_default().split('[').next().unwrap_or_default();
         let e = e.expect_err(set);
         assert!(e.contains(key) && !dualarm_io::scenario::is_internal_message(&e), "{set}: {e}");
@@ -259,10 +260,10 @@ fn the_known_hostile_inputs_are_answered() {
     let Command::Sweep(a) = Cli::try_parse_from(argv("dualarm sweep --grid controller.kind=paper --samples 10000000000")).unwrap().command else {
         panic!("a sweep")
     };
-    assert!(crate::sweep::prepare(&a).is_err_and(|e| e.to_string().contains("--samples 10000000000")));
+    assert!(crate::commands::sweep::prepare(&a).is_err_and(|e| e.to_string().contains("--samples 10000000000")));
     let Command::Compare(a) = Cli::try_parse_from(argv("dualarm compare --vary object.mass=1,2 --vary object.mass=3")).unwrap().command else {
         panic!("a compare")
     };
-    let keys: Vec<String> = a.varies.iter().map(|v| crate::commands::compare::Vary::parse(v).unwrap().key).collect();
-    assert!(crate::commands::compare::refuse_repeated_keys(&keys, "--vary").is_err_and(|e| e.to_string().contains("object.mass")));
+    let keys: Vec<String> = a.varies.iter().map(|v| dualarm_io::grid::Vary::parse(v).unwrap().key).collect();
+    assert!(dualarm_io::grid::refuse_repeated_keys(&keys, "--vary").is_err_and(|e| e.to_string().contains("object.mass")));
 }

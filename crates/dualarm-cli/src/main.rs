@@ -12,9 +12,6 @@ mod error;
 #[cfg(test)]
 mod fuzz;
 mod output;
-mod report;
-mod run;
-mod sweep;
 
 use std::process::ExitCode;
 
@@ -39,12 +36,12 @@ enum Command {
     Check(commands::check::CheckArgs),
     /// List every scenario key with its default value, unit and meaning.
     Keys,
-    /// Rebuild the figures and report.html of a run folder or a compare folder.
-    Report(report::command::ReportArgs),
+    /// Rebuild the figures and report.html of a run, compare or sweep folder.
+    Report(commands::report::ReportArgs),
     /// Run a scenario hundreds of times over a grid and random draws (parallel, resumable) into results.csv.
-    Sweep(sweep::SweepArgs),
+    Sweep(commands::sweep::SweepArgs),
     /// Join the folders of `sweep --shard K/N` runs into one results.csv.
-    Merge(sweep::MergeArgs),
+    Merge(commands::sweep::MergeArgs),
     /// Write a scenario in another program's format: `export mjcf` gives a MuJoCo model.
     Export(commands::export::ExportArgs),
     /// Inspect a URDF arm: joints, limits, masses, the tip frame, and at --q the tip placement, M(q) and g(q).
@@ -58,9 +55,9 @@ fn main() -> ExitCode {
         Command::Compare(a) => commands::compare::execute(a),
         Command::Check(a) => commands::check::execute(a),
         Command::Keys => commands::keys::print_keys().map(|()| 0).map_err(error::CliError::from),
-        Command::Report(a) => report::command::execute(a),
-        Command::Sweep(a) => sweep::execute(a),
-        Command::Merge(a) => sweep::execute_merge(a),
+        Command::Report(a) => commands::report::execute(a),
+        Command::Sweep(a) => commands::sweep::execute(a),
+        Command::Merge(a) => commands::sweep::execute_merge(a),
         Command::Export(a) => commands::export::execute(a),
         Command::Robot(a) => commands::robot::execute(a),
     };

@@ -12,6 +12,12 @@
 //!   goes, `summary.json`, `scenario.toml`), from the CLI or from user code.
 //! - [`staged`], [`folder`]: folders that never mix two runs (built aside,
 //!   renamed into place), locks, names.
+//! - [`figures`]: the figures of a run in one table (summary.json, both CSV
+//!   tables, the command line's table, Python).
+//! - [`grid`]: the varied keys, random draws and shards of a comparison or a
+//!   sweep, and the plan that numbers its runs.
+//! - [`compare_folder`], [`sweep_folder`]: the files of a comparison
+//!   (`comparison.csv`) and of a sweep (`sweep.json`, `journal.csv`, `results.csv`).
 //!
 //! The modules depend downhill: `path` and `reference` on nothing here, `keys`
 //! on those, `scenario` on all three; `folder`, `staged`, then `run_folder`.
@@ -28,12 +34,16 @@
 //! assert!(e.to_string().contains("did you mean `sim.duration`?"));
 //! ```
 
+pub mod compare_folder;
+pub mod figures;
 pub mod folder;
+pub mod grid;
 pub mod keys;
 pub mod path;
 pub mod reference;
 pub mod run_folder;
 pub mod scenario;
 pub mod staged;
+pub mod sweep_folder;
 
 pub use scenario::ConfigError;

@@ -184,7 +184,7 @@ impl PyController {
         format!(
             "Controller(scenario={:?}, kind={:?}, period={})",
             self.scenario.name,
-            crate::run::enum_name(&self.scenario.controller.kind),
+            dualarm_io::scenario::enum_name(&self.scenario.controller.kind),
             self.inner.period()
         )
     }

@@ -29,3 +29,15 @@ pub fn scenario_error(message: impl ToString) -> PyErr {
 pub fn simulation_error(message: impl ToString) -> PyErr {
     SimulationError::new_err(message.to_string())
 }
+
+/// A study's error as the Python exception a user expects: a scenario or
+/// argument refused is a ScenarioError (its message the command line's), a
+/// folder or file that cannot be written an OSError, a report that cannot be
+/// made an OSError naming the file.
+pub fn study_error(e: dualarm_study::StudyError) -> PyErr {
+    match e {
+        dualarm_study::StudyError::Config(e) => scenario_error(e),
+        dualarm_study::StudyError::Output(e) => pyo3::exceptions::PyOSError::new_err(e.to_string()),
+        dualarm_study::StudyError::Report(e) => pyo3::exceptions::PyOSError::new_err(e.to_string()),
+    }
+}

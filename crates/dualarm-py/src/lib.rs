@@ -1,7 +1,9 @@
 //! The `dualarm` Python package's extension module (`dualarm._dualarm`),
 //! built by maturin from this crate (pyproject.toml):
 //! [`scenario::PyScenario`] (files and `--set` through dualarm-io),
-//! [`run::run`] and [`run::PyRun`], [`model::PyModel`], [`sim::PySim`] and
+//! [`run::run`] and [`run::PyRun`], [`study::compare`], [`study::sweep`] and
+//! [`study::report`] (dualarm-study and dualarm-report, as the command line
+//! calls them), [`model::PyModel`], [`sim::PySim`] and
 //! [`controller::PyController`] (sampled control), and the MJCF export
 //! (docs/mujoco.md). Errors are [`errors::ScenarioError`], a `ValueError`
 //! with the command line's message.
@@ -9,11 +11,11 @@
 mod arrays;
 mod controller;
 mod errors;
-mod folder;
 mod model;
 mod run;
 mod scenario;
 mod sim;
+mod study;
 
 use pyo3::prelude::*;
 
@@ -63,6 +65,9 @@ fn _dualarm(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<sim::PySim>()?;
     m.add_class::<controller::PyController>()?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
+    m.add_function(wrap_pyfunction!(study::compare, m)?)?;
+    m.add_function(wrap_pyfunction!(study::sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(study::report, m)?)?;
     m.add_function(wrap_pyfunction!(export_mjcf, m)?)?;
     m.add_function(wrap_pyfunction!(columns, m)?)?;
     m.add("ScenarioError", py.get_type::<errors::ScenarioError>())?;

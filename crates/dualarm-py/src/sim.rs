@@ -7,7 +7,7 @@
 use dualarm::closed_loop::StepOutputs;
 use dualarm::control::ControlOutputs;
 use dualarm::experiment::AnyPlant;
-use dualarm::record::{Sample, Summary};
+use dualarm::record::Sample;
 use dualarm::sim::sampled::{Observation, PlantStepper};
 use dualarm::trajectory::Path;
 use dualarm::GraspKinematics;
@@ -19,7 +19,7 @@ use pyo3::types::PyDict;
 
 use crate::arrays::{array, fixed};
 use crate::errors::simulation_error;
-use crate::run::{Outcome, PyRun};
+use crate::run::PyRun;
 use crate::scenario::PyScenario;
 
 /// The scenario's plant, stepped one control period at a time under a held τ.
@@ -199,18 +199,9 @@ impl PySim {
         if self.error.is_none() {
             samples.push(self.end_sample()?);
         }
-        let summary = Summary::of(&samples);
         Ok(PyRun {
-            outcome: Outcome {
-                scenario: self.scenario.clone(),
-                samples,
-                summary,
-                planned_steps: self.k,
-                error: self.error.clone(),
-                wall_time_s: 0.0,
-                controller: self.controller_name.clone(),
-                dt: self.stepper.dt(),
-            },
+            run: dualarm_study::run::RecordedRun::from_samples(self.scenario.clone(), samples, self.k, self.error.clone(), 0.0),
+            controller: Some(self.controller_name.clone()),
         })
     }
 

@@ -253,7 +253,7 @@ pub struct Summary {
 impl Summary {
     /// How the run ended, in one word: `"dropped"` when the object left the
     /// pads (whether or not the simulation went on to the end: after a drop
-    /// the controller chases a falling object and may end the run), else
+    /// the controller lets go and the limp arms may still end the run), else
     /// `"failed"` when the run stopped on a numerical error, else `"ok"`.
     pub fn status(&self, stopped_early: bool) -> &'static str {
         if self.dropped_at.is_some() {
@@ -339,8 +339,8 @@ impl Summary {
         }
     }
 
-    /// The squeeze's figures, from a held sample (after a drop the
-    /// controller's F^d chases a falling object and means nothing).
+    /// The squeeze's figures, from a held sample (after a drop the controller
+    /// has let go: its F^d no longer acts on anything).
     fn add_squeeze(&mut self, row: &Sample) {
         let c = SUMMARY_COLUMNS;
         let v = row.0[c.violation];

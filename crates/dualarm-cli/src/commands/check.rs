@@ -2,8 +2,8 @@
 
 use clap::Args;
 
+use crate::args::enum_name;
 use crate::args::ScenarioArgs;
-use crate::commands::run::enum_name;
 use crate::error::CliError;
 use crate::output::outln;
 
@@ -17,7 +17,8 @@ pub struct CheckArgs {
 /// Exit code 0 when the scenario would run; a configuration error otherwise.
 pub fn execute(args: &CheckArgs) -> Result<u8, CliError> {
     let scenario = args.scenario.load()?;
-    let (ex, path) = crate::run::prepare(&scenario)?;
+    let prepared = dualarm_study::prepare(&scenario)?;
+    let (ex, path) = (&prepared.experiment, &prepared.path);
     let c = &scenario.controller;
     outln!("scenario `{}` is valid and would run:", scenario.name)?;
     outln!(

@@ -5,5 +5,7 @@ pub mod check;
 pub mod compare;
 pub mod export;
 pub mod keys;
+pub mod report;
 pub mod robot;
 pub mod run;
+pub mod sweep;

@@ -1,13 +1,13 @@
 //! `dualarm run`: one scenario into one folder, and its figures beside the paper's.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use clap::Args;
+use dualarm_study::run::{RunFolder, RunOptions};
 
-use crate::args::ScenarioArgs;
+use crate::args::{enum_name, ScenarioArgs, WindowArgs};
 use crate::error::{CliError, EXIT_RUN_FAILED};
 use crate::output::{errln, out, outln};
-use crate::run::{self, RunOutcome};
 
 /// Options of `dualarm run`.
 #[derive(Debug, Clone, Args)]
@@ -31,7 +31,7 @@ pub struct RunArgs {
     pub no_plots: bool,
 
     #[command(flatten)]
-    pub window: crate::report::command::WindowArgs,
+    pub window: WindowArgs,
 }
 
 /// Runs the scenario; exit code 0 (also when the object was dropped: that is
@@ -39,10 +39,10 @@ pub struct RunArgs {
 pub fn execute(args: &RunArgs) -> Result<u8, CliError> {
     let window = args.window.parse()?;
     let scenario = args.scenario.load()?;
-    let (ex, _) = run::prepare(&scenario)?;
+    let ex = dualarm_study::prepare(&scenario)?.experiment;
     let dir = match &args.out {
         Some(d) => d.clone(),
-        None => crate::output::new_run_path(Path::new("runs"), &run_name(&scenario.name, &args.scenario.sets))?,
+        None => dualarm_study::default_folder(&dualarm_study::run::folder_name(&scenario.name, &args.scenario.sets))?,
     };
     let c = &scenario.controller;
     let overrides = if args.scenario.sets.is_empty() { String::new() } else { format!(" with --set {}", args.scenario.sets.join(", --set ")) };
@@ -54,40 +54,18 @@ pub fn execute(args: &RunArgs) -> Result<u8, CliError> {
         enum_name(&scenario.plant.kind),
         ex.describe_steps()
     )?;
-    let pending = run::run_pending(ex, &dir, args.force)?;
-    out!("{}", run::table::render(&pending.outcome().summary))?;
-    let figures = if args.no_plots { None } else { crate::report::command::after_run(pending.dir(), pending.outcome().error.is_some(), window)? };
-    let outcome = pending.commit()?;
-    report(&outcome)?;
-    if let Some(mut files) = figures {
-        files.html = outcome.dir.join(files.html.file_name().unwrap_or_default());
-        outln!("{}", crate::report::command::summary_line(&files))?;
-    }
-    Ok(if outcome.failed() { EXIT_RUN_FAILED } else { 0 })
+    let report = (!args.no_plots).then_some(window);
+    let folder = dualarm_study::run::run_into(ex, &dir, RunOptions { replace: args.force, report })?;
+    print_run(&folder)
 }
 
-/// The default folder name of a run: the scenario's name, then `+key=value`
-/// for each `--set` (the key's last segment), at most 80 characters
-/// (`+N-more` stands for the rest).
-pub fn run_name(scenario: &str, sets: &[String]) -> String {
-    let mut name = scenario.to_string();
-    for (i, set) in sets.iter().enumerate() {
-        let (key, value) = set.split_once('=').unwrap_or((set, ""));
-        let key = key.trim();
-        let last = key.rsplit('.').next().unwrap_or(key);
-        let value: String = value.trim().chars().filter(|c| !"[]{}\"' ".contains(*c)).collect();
-        let part = crate::output::safe_name(&format!("{last}={value}"));
-        if name.len() + 1 + part.len() > 80 {
-            name.push_str(&format!("+{}-more", sets.len() - i));
-            break;
-        }
-        name.push('+');
-        name.push_str(&part);
+/// What a run into a folder prints: its table, its files, how it ended, its report.
+pub fn print_run(folder: &RunFolder) -> Result<u8, CliError> {
+    let o = &folder.outcome;
+    out!("{}", dualarm_io::run_folder::table::render(&o.summary))?;
+    if let Some(w) = &folder.report_warning {
+        errln!("warning: {w}");
     }
-    name
-}
-
-fn report(o: &RunOutcome) -> Result<(), crate::output::OutputError> {
     let every = if o.record_every > 1 { format!(", every {}th step", o.record_every) } else { String::new() };
     outln!(
         "wrote {}: timeseries.csv ({} rows{every}, t = 0 … {} s), summary.json, scenario.toml ({:.3} s wall time to simulate and write)",
@@ -110,13 +88,8 @@ fn report(o: &RunOutcome) -> Result<(), crate::output::OutputError> {
             o.planned_steps
         );
     }
-    Ok(())
-}
-
-/// A scenario enum as written in a scenario file.
-pub fn enum_name<T: serde::Serialize>(v: &T) -> String {
-    match toml::Value::try_from(v) {
-        Ok(toml::Value::String(s)) => s,
-        _ => "?".into(),
+    if let Some(files) = &folder.report {
+        outln!("{}", crate::commands::report::summary_line(files))?;
     }
+    Ok(if o.failed() { EXIT_RUN_FAILED } else { 0 })
 }

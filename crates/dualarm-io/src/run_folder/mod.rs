@@ -37,7 +37,7 @@ use dualarm::sim::{Observer, System};
 use dualarm::{Experiment, Scenario, SimError};
 
 pub use digest::{Digest, FileDigest};
-pub use summary::PAPER_MAX_ABS_ERROR;
+pub use summary::{document as summary_document, SummaryInput, PAPER_MAX_ABS_ERROR, PAPER_SOURCE};
 pub use timeseries::TimeseriesWriter;
 pub use verify::verify;
 
@@ -47,7 +47,7 @@ use crate::staged::Staged;
 /// The time series of a run.
 pub const TIMESERIES_FILE: &str = "timeseries.csv";
 /// The run's figures.
-pub const SUMMARY_FILE: &str = "summary.json";
+pub const SUMMARY_FILE: &str = summary::SUMMARY_FILE;
 /// The resolved scenario.
 pub const SCENARIO_FILE: &str = "scenario.toml";
 
@@ -90,6 +90,27 @@ impl RunOutcome {
     /// the one outcome that is the program's failure, not the physics'.
     pub fn failed(&self) -> bool {
         self.status() == "failed"
+    }
+
+    /// Its figures ([`crate::figures`]).
+    pub fn figures(&self) -> crate::figures::RunFigures<'_> {
+        crate::figures::RunFigures { summary: &self.summary, steps: self.steps }
+    }
+
+    /// What its `summary.json` is made of.
+    pub fn summary_input<'a>(&'a self, scenario: &'a Scenario, controller: Option<&'a str>, files: &'a BTreeMap<String, FileDigest>) -> SummaryInput<'a> {
+        SummaryInput {
+            scenario,
+            status: self.status(),
+            error: self.error.as_ref(),
+            controller,
+            figures: self.figures(),
+            planned_steps: self.planned_steps,
+            wall_time_s: self.wall_time_s,
+            record_every: self.record_every,
+            rows: self.rows,
+            files: Some((&self.run_id, files)),
+        }
     }
 }
 
@@ -196,10 +217,7 @@ impl RunWriter {
         }
         let csv_digest = writer.finish().map_err(|source| OutputError { path: csv_path, source })?;
         let summary = std::mem::replace(&mut self.summary, Summary::start()).finish();
-        let steps = match result {
-            Ok(()) => self.planned_steps,
-            Err(_) => summary.steps,
-        };
+        let steps = crate::figures::steps_taken(&summary, self.planned_steps, result.is_err());
         let outcome = RunOutcome {
             dir: self.staged.path().to_path_buf(),
             summary,
@@ -213,7 +231,7 @@ impl RunWriter {
             run_id: self.run_id.clone(),
         };
         let files = BTreeMap::from([(SCENARIO_FILE.to_string(), self.scenario_digest.clone()), (TIMESERIES_FILE.to_string(), csv_digest)]);
-        summary::write_summary(self.staged.path(), &self.scenario, &outcome, self.controller.as_deref(), &files)?;
+        summary::write_summary(self.staged.path(), &outcome.summary_input(&self.scenario, self.controller.as_deref(), &files))?;
         Ok(PendingRun { staged: self.staged, outcome })
     }
 }

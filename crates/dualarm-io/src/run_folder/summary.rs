@@ -1,168 +1,189 @@
-//! `summary.json`: the run's figures, how it ended, and what ties the
-//! folder's files to this run (its id, each file's size and digest).
+//! `summary.json`: how the run was made and how it ended, its figures (from
+//! the one table, [`crate::figures::FIGURES`], at their `json` places), and
+//! what ties the folder's files to this run (its id, each file's size and
+//! digest). [`document`] is the text every front end gives (the file, and
+//! Python's `Run.summary`).
 
 use std::collections::BTreeMap;
 use std::path::Path;
 
 use dualarm::Scenario;
-use serde::Serialize;
+use serde::ser::{SerializeMap, SerializeSeq};
+use serde::{Serialize, Serializer};
+use serde_json::{json, Value};
 
 use super::digest::FileDigest;
-use super::RunOutcome;
+use crate::figures::{FigureValue, RunFigures, FIGURES};
 use crate::folder::{write_atomic, OutputError};
 
 /// The paper's maximum tracking errors under the 30 % deviation (Figures 4–6): x m, y m, θ rad.
 pub const PAPER_MAX_ABS_ERROR: [f64; 3] = [5e-3, 6e-4, 0.015];
 
-/// A finite number, or `None` (JSON `null`) for NaN and ±∞.
-fn fin(x: f64) -> Option<f64> {
-    x.is_finite().then_some(x)
-}
+/// Where the paper's figures come from, as `summary.json` says it.
+pub const PAPER_SOURCE: &str = "the paper's Figures 4-6 (30% model deviation)";
 
-#[derive(Serialize)]
-struct Xyt {
-    x: Option<f64>,
-    y: Option<f64>,
-    theta: Option<f64>,
-}
+/// The file's name.
+pub const SUMMARY_FILE: &str = "summary.json";
 
-impl Xyt {
-    fn of(v: [f64; 3]) -> Self {
-        Self { x: fin(v[0]), y: fin(v[1]), theta: fin(v[2]) }
+/// A finite number, or `null` for NaN and ±∞ (JSON has neither).
+fn fin(x: f64) -> Value {
+    if x.is_finite() {
+        json!(x)
+    } else {
+        Value::Null
     }
 }
 
-#[derive(Serialize)]
-struct Pair {
-    #[serde(rename = "1")]
-    one: Option<f64>,
-    #[serde(rename = "2")]
-    two: Option<f64>,
+/// A JSON object whose keys keep the order they were inserted in (serde_json's
+/// `Map` sorts them without its `preserve_order` feature).
+#[derive(Debug, Default)]
+struct Ordered(Vec<(String, Node)>);
+
+#[derive(Debug)]
+enum Node {
+    Leaf(Value),
+    Object(Ordered),
+    Array(Vec<Value>),
 }
 
-impl Pair {
-    fn of(v: [f64; 2]) -> Self {
-        Self { one: fin(v[0]), two: fin(v[1]) }
+impl Ordered {
+    fn push(&mut self, key: &str, v: Value) {
+        self.0.push((key.to_string(), Node::Leaf(v)));
+    }
+
+    /// Inserts `v` at the dotted place `path` (`a.b`, `a[i]`), making the
+    /// objects and arrays on the way; an absent value is left out.
+    fn insert(&mut self, path: &str, v: Option<Value>) {
+        let Some(v) = v else { return };
+        let (head, rest) = match path.split_once('.') {
+            Some((h, r)) => (h, Some(r)),
+            None => (path, None),
+        };
+        if let Some((name, _index)) = head.split_once('[') {
+            match self.0.iter_mut().find(|(k, _)| k == name) {
+                Some((_, Node::Array(a))) => a.push(v),
+                _ => self.0.push((name.to_string(), Node::Array(vec![v]))),
+            }
+            return;
+        }
+        match rest {
+            None => self.push(head, v),
+            Some(rest) => {
+                if !matches!(self.0.iter().find(|(k, _)| k == head), Some((_, Node::Object(_)))) {
+                    self.0.push((head.to_string(), Node::Object(Ordered::default())));
+                }
+                if let Some((_, Node::Object(o))) = self.0.iter_mut().find(|(k, _)| k == head) {
+                    o.insert(rest, Some(v));
+                }
+            }
+        }
     }
 }
 
-#[derive(Serialize)]
-struct Forces {
-    f1: Option<f64>,
-    f2: Option<f64>,
+impl Serialize for Ordered {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut m = s.serialize_map(Some(self.0.len()))?;
+        for (k, v) in &self.0 {
+            m.serialize_entry(k, v)?;
+        }
+        m.end()
+    }
 }
 
-#[derive(Serialize)]
-struct Controller {
-    kind: serde_json::Value,
-    variant: serde_json::Value,
+impl Serialize for Node {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            Node::Leaf(v) => v.serialize(s),
+            Node::Object(o) => o.serialize(s),
+            Node::Array(a) => {
+                let mut q = s.serialize_seq(Some(a.len()))?;
+                for v in a {
+                    q.serialize_element(v)?;
+                }
+                q.end()
+            }
+        }
+    }
 }
 
-#[derive(Serialize)]
-struct Paper {
-    max_abs_error: Xyt,
-    source: &'static str,
+/// How a run ended and was made, for its summary.
+#[derive(Debug, Clone, Copy)]
+pub struct SummaryInput<'a> {
+    /// The resolved scenario.
+    pub scenario: &'a Scenario,
+    /// `"ok"`, `"dropped"` or `"failed"`.
+    pub status: &'static str,
+    /// Why and when it stopped early.
+    pub error: Option<&'a dualarm::SimError>,
+    /// The controller's name (default: `controller.kind`).
+    pub controller: Option<&'a str>,
+    /// Its figures.
+    pub figures: RunFigures<'a>,
+    /// Steps planned.
+    pub planned_steps: usize,
+    /// Wall-clock time to simulate and write, s.
+    pub wall_time_s: f64,
+    /// Every k-th step recorded.
+    pub record_every: usize,
+    /// Rows of `timeseries.csv` (of a run in memory: the rows its folder would hold).
+    pub rows: usize,
+    /// The run's id and its files' digests (None, `null`: not written to a folder).
+    pub files: Option<(&'a str, &'a BTreeMap<String, FileDigest>)>,
 }
 
-/// The layout of `summary.json`.
-#[derive(Serialize)]
-struct SummaryJson<'a> {
-    status: &'static str,
-    error: Option<String>,
-    failed_at: Option<f64>,
-    scenario: String,
-    controller: Controller,
-    plant: serde_json::Value,
-    steps: usize,
-    planned_steps: usize,
-    dt: Option<f64>,
-    wall_time_s: f64,
-    max_abs_error: Xyt,
-    final_abs_error: Xyt,
-    min_normal_force: Forces,
-    max_abs_torque: Option<f64>,
-    max_friction_ratio: Pair,
-    max_slip: Pair,
-    max_gap: Pair,
-    dropped_at: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    saturation_fraction: Option<[f64; 6]>,
-    max_cone_ratio: Pair,
-    squeeze: SqueezeJson,
-    paper: Paper,
-    samples: usize,
-    record_every: usize,
-    rows: usize,
-    run_id: &'a str,
-    files: &'a BTreeMap<String, FileDigest>,
+/// The text of `summary.json` (pretty JSON, no trailing newline).
+pub fn document(i: &SummaryInput) -> String {
+    let sc = i.scenario;
+    let mut d = Ordered::default();
+    d.push("status", json!(i.status));
+    d.push("error", i.error.map_or(Value::Null, |e| json!(e.to_string())));
+    d.push("failed_at", i.error.map_or(Value::Null, |e| json!(e.t)));
+    d.push("scenario", json!(sc.name));
+    let mut c = Ordered::default();
+    c.push("kind", i.controller.map(|c| json!(c)).unwrap_or_else(|| name(&sc.controller.kind)));
+    c.push("variant", name(&sc.controller.variant));
+    d.0.push(("controller".into(), Node::Object(c)));
+    d.push("plant", name(&sc.plant.kind));
+    d.push("planned_steps", json!(i.planned_steps));
+    d.push("dt", sc.sim.dt.map_or(Value::Null, |v| json!(v)));
+    d.push("wall_time_s", json!(i.wall_time_s));
+    for fig in &FIGURES {
+        let v = match (fig.value)(&i.figures) {
+            FigureValue::Number(x) => Some(fin(x)),
+            FigureValue::Count(n) => Some(json!(n)),
+            FigureValue::Absent => None,
+        };
+        d.insert(fig.json, v);
+    }
+    let mut paper = Ordered::default();
+    paper.insert("max_abs_error.x", Some(fin(PAPER_MAX_ABS_ERROR[0])));
+    paper.insert("max_abs_error.y", Some(fin(PAPER_MAX_ABS_ERROR[1])));
+    paper.insert("max_abs_error.theta", Some(fin(PAPER_MAX_ABS_ERROR[2])));
+    paper.push("source", json!(PAPER_SOURCE));
+    d.0.push(("paper".into(), Node::Object(paper)));
+    d.push("samples", json!(i.figures.summary.steps));
+    d.push("record_every", json!(i.record_every));
+    d.push("rows", json!(i.rows));
+    match i.files {
+        Some((run_id, files)) => {
+            d.push("run_id", json!(run_id));
+            d.push("files", serde_json::to_value(files).unwrap_or(Value::Null));
+        }
+        None => {
+            d.push("run_id", Value::Null);
+            d.push("files", Value::Null);
+        }
+    }
+    serde_json::to_string_pretty(&d).unwrap_or_default()
 }
 
-/// What the squeeze asked and what the pads delivered (`Nᵀ F^d` against `Nᵀ F`).
-#[derive(Serialize)]
-struct SqueezeJson {
-    max_internal_force_d: Option<f64>,
-    internal_force_error_rms: Option<f64>,
-    internal_force_error_max: Option<f64>,
-    internal_force_prediction_error_rms: Option<f64>,
-    internal_force_prediction_error_max: Option<f64>,
-    infeasible_steps: usize,
-    max_violation: Option<f64>,
-}
-
-/// Writes `summary.json`.
-pub fn write_summary(
-    dir: &Path,
-    scenario: &Scenario,
-    o: &RunOutcome,
-    controller: Option<&str>,
-    files: &BTreeMap<String, FileDigest>,
-) -> Result<(), OutputError> {
-    let s = &o.summary;
-    let doc = SummaryJson {
-        status: s.status(o.error.is_some()),
-        error: o.error.as_ref().map(|e| e.to_string()),
-        failed_at: o.error.as_ref().map(|e| e.t),
-        scenario: scenario.name.clone(),
-        controller: Controller {
-            kind: controller.map(|c| serde_json::Value::String(c.to_string())).unwrap_or_else(|| name(&scenario.controller.kind)),
-            variant: name(&scenario.controller.variant),
-        },
-        plant: name(&scenario.plant.kind),
-        steps: o.steps,
-        planned_steps: o.planned_steps,
-        dt: scenario.sim.dt,
-        wall_time_s: o.wall_time_s,
-        max_abs_error: Xyt::of(s.max_abs_error),
-        final_abs_error: Xyt::of(s.final_abs_error),
-        min_normal_force: Forces { f1: fin(s.min_normal_force[0]), f2: fin(s.min_normal_force[1]) },
-        max_abs_torque: fin(s.max_abs_torque),
-        max_friction_ratio: Pair::of(s.max_friction_ratio),
-        max_slip: Pair::of(s.max_slip),
-        max_gap: Pair::of(s.max_gap),
-        dropped_at: s.dropped_at.and_then(fin),
-        saturation_fraction: s.saturation_fraction(),
-        max_cone_ratio: Pair::of(s.max_cone_ratio),
-        squeeze: SqueezeJson {
-            max_internal_force_d: fin(s.max_internal_force_d),
-            internal_force_error_rms: fin(s.internal_force_error_rms),
-            internal_force_error_max: fin(s.internal_force_error_max),
-            internal_force_prediction_error_rms: fin(s.internal_force_prediction_error_rms),
-            internal_force_prediction_error_max: fin(s.internal_force_prediction_error_max),
-            infeasible_steps: s.squeeze_infeasible_steps,
-            max_violation: fin(s.max_squeeze_violation),
-        },
-        paper: Paper { max_abs_error: Xyt::of(PAPER_MAX_ABS_ERROR), source: "the paper's Figures 4-6 (30% model deviation)" },
-        samples: s.steps,
-        record_every: o.record_every,
-        rows: o.rows,
-        run_id: &o.run_id,
-        files,
-    };
-    let text = serde_json::to_string_pretty(&doc).expect("the summary serialises to JSON");
-    write_atomic(dir, "summary.json", |w| writeln!(w, "{text}")).map(drop)
+/// Writes `summary.json` into `dir`.
+pub fn write_summary(dir: &Path, input: &SummaryInput) -> Result<(), OutputError> {
+    let text = document(input);
+    write_atomic(dir, SUMMARY_FILE, |w| writeln!(w, "{text}")).map(drop)
 }
 
 /// A scenario enum as written in a scenario file ("paper", "rigid").
-fn name<T: Serialize>(v: &T) -> serde_json::Value {
-    serde_json::to_value(v).unwrap_or(serde_json::Value::Null)
+fn name<T: Serialize>(v: &T) -> Value {
+    serde_json::to_value(v).unwrap_or(Value::Null)
 }

@@ -257,3 +257,11 @@ fn type_error(origin: &str, path: &KeyPath, value: &Value, message: &str, refere
 
 #[cfg(test)]
 mod tests;
+
+/// A scenario enum as written in a scenario file ("paper", "rigid", "eq14").
+pub fn enum_name<T: serde::Serialize>(v: &T) -> String {
+    match Value::try_from(v) {
+        Ok(Value::String(s)) => s,
+        _ => "?".into(),
+    }
+}

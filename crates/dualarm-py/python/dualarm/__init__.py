@@ -4,7 +4,10 @@ RBF-network controller of the paper, eq. 19) over the project's Rust core.
 - ``Scenario``: the reference, from TOML text or a file, ``.set(key, value)``
   with the command line's dotted paths and messages, ``.to_toml()``.
 - ``run(scenario) -> Run``: one simulation (``.summary``, ``.timeseries``,
-  ``.to_pandas()``, ``.write(dir)``); the GIL is released while it runs.
+  ``.to_pandas()``, ``.write(dir)``, ``.report(dir)``); the GIL is released while it runs.
+- ``compare(vary, ...)``, ``sweep(grid=..., random=..., ...)``, ``report(dir)``:
+  the command line's comparisons, sweeps (resumable, progress to a callback
+  or tqdm) and reports, the same folders.
 - ``Model(scenario)``: the arms' dynamics and kinematics, the object.
 - ``Sim(scenario)``: the plant stepped one control period at a time under a
   held τ, for a controller of your own; ``.result()`` is a Run.
@@ -25,8 +28,11 @@ from ._dualarm import (  # noqa: F401
     Sim,
     SimulationError,
     columns,
+    compare,
     export_mjcf,
+    report,
     run,
+    sweep,
 )
 
 __all__ = [
@@ -38,6 +44,9 @@ __all__ = [
     "Sim",
     "SimulationError",
     "columns",
+    "compare",
     "export_mjcf",
+    "report",
     "run",
+    "sweep",
 ]

@@ -55,6 +55,8 @@ class Run:
         """The time series as a pandas.DataFrame (ImportError without pandas)."""
     def table(self) -> str:
         """The summary table ``dualarm run`` prints (its figures beside the paper's; on the pads also friction, slip and holding)."""
+    def report(self, dir: _Path, window: Optional[Tuple[float, float]] = None) -> "os.PathLike[str]":
+        """Writes the run folder with its figures and report.html; returns report.html's path."""
     def write(self, dir: _Path) -> "os.PathLike[str]":
         """Writes the run folder (scenario.toml, timeseries.csv, summary.json); returns its path."""
     @staticmethod
@@ -126,6 +128,40 @@ class Controller:
 
 def run(scenario: Scenario) -> Run:
     """Simulates the scenario as ``dualarm run`` does (the GIL released meanwhile)."""
+
+_Source = Union[None, _Path, Scenario]
+_Sets = Optional[Sequence[Union[str, Tuple[str, _Value]]]]
+
+def compare(
+    vary: Union[str, Sequence[str]],
+    *,
+    scenario: _Source = None,
+    sets: _Sets = None,
+    out: Optional[_Path] = None,
+    force: bool = False,
+    plots: bool = True,
+    window: Optional[Tuple[float, float]] = None,
+) -> Dict[str, Any]:
+    """Every combination of the varied values, as ``dualarm compare``; a dict with ``dir``, ``runs``, ``report``."""
+
+def sweep(
+    *,
+    grid: Union[None, str, Sequence[str]] = None,
+    random: Union[None, str, Sequence[str]] = None,
+    samples: int = 1,
+    seed: int = 0,
+    scenario: _Source = None,
+    sets: _Sets = None,
+    out: Optional[_Path] = None,
+    jobs: Optional[int] = None,
+    shard: Optional[str] = None,
+    plots: bool = True,
+    progress: Any = None,
+) -> Dict[str, Any]:
+    """A sweep, as ``dualarm sweep`` (resumable; progress to a callable or tqdm); a dict with ``dir``, ``results``, ``rows``, ``failed``, ``report``."""
+
+def report(dir: _Path, window: Optional[Tuple[float, float]] = None) -> "os.PathLike[str]":
+    """The figures and report.html of a run, compare or sweep folder, as ``dualarm report DIR``; returns report.html's path."""
 
 def export_mjcf(
     scenario: Scenario,

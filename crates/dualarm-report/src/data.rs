@@ -6,14 +6,9 @@ use std::path::Path;
 
 use dualarm::Scenario;
 
-use super::ReportError;
+pub use dualarm_io::run_folder::{SCENARIO_FILE, SUMMARY_FILE, TIMESERIES_FILE};
 
-/// The time series of a run, one row per recorded step and one at the end.
-pub const TIMESERIES_FILE: &str = "timeseries.csv";
-/// The run's figures of merit.
-pub const SUMMARY_FILE: &str = "summary.json";
-/// The resolved scenario.
-pub const SCENARIO_FILE: &str = "scenario.toml";
+use crate::ReportError;
 
 /// The columns every report needs (the others are drawn when present).
 pub const REQUIRED: [&str; 31] = [
@@ -71,6 +66,11 @@ impl RunData {
     /// Number of rows.
     pub fn len(&self) -> usize {
         self.columns["t"].len()
+    }
+
+    /// Whether it has no row (never for a loaded run: loading refuses one).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
     }
 
     /// Column `name` (a required column, or one present in the file).
@@ -142,4 +142,13 @@ fn csv_error(path: &Path, e: csv::Error) -> ReportError {
         csv::ErrorKind::Io(io) => ReportError::io(path, io),
         _ => ReportError::format(path, message),
     }
+}
+
+/// When the object was dropped: `summary.json`'s `dropped_at`, else the first sample with `held` = 0.
+pub fn drop_time(run: &RunData) -> Option<f64> {
+    if let Some(t) = run.summary_f64("dropped_at") {
+        return Some(t);
+    }
+    let k = run.opt("held")?.iter().position(|&h| h == 0.0)?;
+    Some(run.t()[k])
 }

@@ -7,7 +7,7 @@
 
 use serde_json::{json, Value};
 
-use super::data::RunData;
+use crate::data::RunData;
 
 /// The most frames a run's animation holds.
 pub const MAX_FRAMES: usize = 1500;

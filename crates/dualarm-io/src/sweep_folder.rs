@@ -17,8 +17,8 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use super::plan::Shard;
-use crate::output::{write_atomic, OutputError};
+use crate::folder::{write_atomic, OutputError};
+use crate::grid::Shard;
 
 /// Manifest file name.
 pub const MANIFEST: &str = "sweep.json";
@@ -166,7 +166,62 @@ pub fn parse_line(line: &str) -> Option<csv::StringRecord> {
 }
 
 /// The journal's format: 2 since the columns took comparison.csv's names.
-pub const FORMAT_VERSION: u32 = 2;
+pub const FORMAT_VERSION: u32 = 3;
+
+/// Whether `dir` holds a sweep (its manifest and results.csv).
+pub fn is_sweep_folder(dir: &Path) -> bool {
+    dir.join(MANIFEST).is_file() && dir.join(RESULTS).is_file()
+}
+
+/// The header of results.csv: the run index, the varied keys, the status,
+/// every figure of a run ([`crate::figures::FIGURES`]) and why it failed.
+pub fn results_header(keys: &[String]) -> String {
+    let mut cols = vec!["run".to_string()];
+    cols.extend(keys.iter().cloned());
+    cols.push("status".into());
+    cols.extend(crate::figures::FIGURES.iter().map(|f| f.name.to_string()));
+    cols.push("error".into());
+    csv_line(&cols)
+}
+
+/// One row of results.csv (and of the journal): run `index`, its values of
+/// the varied keys, its status, its figures' CSV fields, and the reason it
+/// failed or dropped (empty when ok).
+pub fn results_row(index: usize, values: &[String], status: &str, figures: &[String], reason: &str) -> String {
+    let mut fields = Vec::with_capacity(values.len() + figures.len() + 3);
+    fields.push(index.to_string());
+    fields.extend(values.iter().cloned());
+    fields.push(status.to_string());
+    fields.extend(figures.iter().cloned());
+    fields.push(reason.to_string());
+    csv_line(&fields)
+}
+
+/// Rows whose status (after the run index and the `keys` values) is not `ok`.
+pub fn count_failed(rows: &BTreeMap<usize, String>, keys: usize) -> usize {
+    rows.values().filter(|r| parse_line(r).and_then(|rec| rec.get(1 + keys).map(|s| s != "ok")).unwrap_or(true)).count()
+}
+
+/// What differs between two manifests, for a message ("its --grid, --seed differ").
+pub fn manifest_difference(a: &Manifest, b: &Manifest) -> String {
+    let fields: [(&str, bool); 9] = [
+        ("scenario file", a.scenario_text != b.scenario_text || a.scenario_path != b.scenario_path),
+        ("--set", a.sets != b.sets),
+        ("--grid", a.grid != b.grid),
+        ("--random", a.random != b.random),
+        ("--samples", a.samples != b.samples),
+        ("--seed", a.seed != b.seed),
+        ("--shard", a.shard != b.shard),
+        ("number of runs", a.runs != b.runs),
+        ("format version", a.version != b.version),
+    ];
+    let diff: Vec<&str> = fields.iter().filter(|(_, d)| *d).map(|(n, _)| *n).collect();
+    if diff.is_empty() {
+        "nothing the manifest records differs".into()
+    } else {
+        format!("its {} differ", diff.join(", "))
+    }
+}
 
 #[cfg(test)]
 mod tests {

@@ -6,9 +6,10 @@ use std::path::{Path, PathBuf};
 
 use serde_json::{json, Value};
 
-use super::animation::{arrow_scale, run_animation, script_json, MAX_FRAMES};
-use super::data::RunData;
-use super::plot::{Figure, Rendered};
+use crate::animation::{arrow_scale, run_animation, script_json, MAX_FRAMES};
+use crate::data::{drop_time, RunData};
+pub use crate::format::{esc, num, sci};
+use crate::plot::{Figure, Rendered};
 
 const CSS: &str = include_str!("report.css");
 const SCRIPT: &str = include_str!("animation.js");
@@ -17,34 +18,7 @@ const CAPTURE: &str = "window.__reportErrors=[];window.addEventListener('error',
 (function(){var c=console.error;console.error=function(){window.__reportErrors.push(Array.prototype.join.call(arguments,' '));return c.apply(console,arguments)}})();";
 
 /// The paper's largest tracking errors (Figs. 4–6): x 5 mm, y 0.6 mm, θ 0.015 rad.
-pub const PAPER_MAX_ERROR: [f64; 3] = [5e-3, 0.6e-3, 0.015];
-
-/// Escapes text for HTML.
-pub fn esc(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            c => out.push(c),
-        }
-    }
-    out
-}
-
-/// A number in the CLI's scientific form (`7.059e-3`, 4 significant digits), "—" when undefined.
-pub fn sci(v: f64) -> String {
-    if v.is_finite() {
-        format!("{v:.3e}")
-    } else if v.is_nan() {
-        "—".into()
-    } else {
-        format!("{v}")
-    }
-}
+use dualarm_io::run_folder::PAPER_MAX_ABS_ERROR as PAPER_MAX_ERROR;
 
 /// Whether a run is the paper's experiment: the reference scenario in
 /// everything but its name and its controller (the part a comparison varies).
@@ -76,19 +50,8 @@ fn verdict(v: f64, paper: f64) -> String {
 
 /// The smallest of a column over the samples while the object is held.
 fn min_while_held(run: &RunData, column: &str) -> f64 {
-    let td = super::figures::drop_time(run).unwrap_or(f64::INFINITY);
+    let td = drop_time(run).unwrap_or(f64::INFINITY);
     run.col(column).iter().zip(run.t()).filter(|(v, t)| **t < td && v.is_finite()).fold(f64::NAN, |m, (v, _)| m.min(*v))
-}
-
-/// A number for a table: fixed decimals, "—" when not finite.
-fn num(v: f64, decimals: usize) -> String {
-    if v.is_finite() {
-        format!("{v:.decimals$}")
-    } else if v.is_nan() {
-        "—".into()
-    } else {
-        format!("{v}")
-    }
 }
 
 pub(crate) fn head(title: &str) -> String {
@@ -207,7 +170,7 @@ fn summary_table(run: &RunData) -> String {
     for (label, col, unit) in [("final |e_x|", "e_x", "m"), ("final |e_y|", "e_y", "m"), ("final |e_θ|", "e_theta", "rad")] {
         let _ = writeln!(s, "<tr><td>{label}</td><td>{unit}</td><td>{}</td><td>0 (no steady-state error)</td><td></td></tr>", sci(run.col(col)[last].abs()));
     }
-    let dropped = super::figures::drop_time(run);
+    let dropped = drop_time(run);
     let (f1, f2) = (min_while_held(run, "f1"), min_while_held(run, "f2"));
     let remark = match dropped {
         Some(t) => format!("dropped at t = {t} s; the minima are those while held"),
@@ -297,7 +260,7 @@ pub fn compare_page(
     }
     for ((label, run), (_, path)) in runs.iter().zip(paths) {
         let tau = (1..=6).map(|k| run.max_abs(&format!("tau{k}"))).fold(0.0, f64::max);
-        let page = path.join(super::REPORT_FILE);
+        let page = path.join(crate::REPORT_FILE);
         let report = if page.is_file() {
             format!("<a href=\"{}\">report</a>", esc(&relative_link(dir, &page)))
         } else {

@@ -5,8 +5,9 @@
 //! the traction ratio |λ_i|/f_i, the joint torques τ, the adaptation
 //! (‖Ŵ‖ of eq. 21, σ̂₀ = (M̂, Ĵ)) and the arms' distance to singularity.
 
-use super::data::RunData;
-use super::plot::{value_color, Figure, Mark, Panel, Series, Stroke, BLACK_INDEX, PALETTE};
+pub use crate::data::drop_time;
+use crate::data::RunData;
+use crate::plot::{value_color, Figure, Mark, Panel, Series, Stroke, BLACK_INDEX, PALETTE};
 
 const T_LABEL: &str = "t [s]";
 /// The traction ratio is drawn up to at most this value.
@@ -21,15 +22,6 @@ fn constant(run: &RunData, label: &str, value: f64, color: usize) -> Series {
     let t = run.t();
     let ends = [t[0], t[t.len() - 1]];
     Series::new(label, &ends, &[value, value], color, Stroke::Dashed)
-}
-
-/// When the object was dropped: `summary.json`'s `dropped_at`, else the first sample with `held` = 0.
-pub fn drop_time(run: &RunData) -> Option<f64> {
-    if let Some(t) = run.summary_f64("dropped_at") {
-        return Some(t);
-    }
-    let k = run.opt("held")?.iter().position(|&h| h == 0.0)?;
-    Some(run.t()[k])
 }
 
 /// A column with the samples from the drop on set to NaN (not drawn).
@@ -82,7 +74,7 @@ fn tracking(run: &RunData, stem: &str, axis: &str, sym: &str, unit: &str, paper:
     let max = run.max_abs(&format!("e_{axis}"));
     let mut caption = format!(
         "{sym}: the plan {sym}_d (dashed, black) and the object's {sym} (solid); below, the error e_{sym} = {sym}_d − {sym}. Largest |e_{sym}| here: {} {unit} (the paper reports {paper}).",
-        super::html::sci(max)
+        crate::format::sci(max)
     );
     let mut panels = vec![
         panel(

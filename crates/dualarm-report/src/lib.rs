@@ -1,26 +1,35 @@
-//! Figures and the self-contained `report.html` of a run folder or a compare
-//! folder, rebuilt from the files a run leaves behind (`timeseries.csv`,
-//! `summary.json`, `scenario.toml`), never from memory: `dualarm report DIR`
-//! and the report written at the end of `dualarm run` are the same code.
+//! # dualarm-report
 //!
-//! - [`data`] reads a run folder (columns by header name).
+//! Figures and the self-contained `report.html` of a run folder, a compare
+//! folder or a sweep folder, rebuilt from the files they hold (never from
+//! memory): the report `dualarm report DIR` writes, the one written at the
+//! end of `dualarm run`, `compare` and `sweep`, and Python's
+//! `dualarm.report(dir)` are the same calls.
+//!
+//! - [`detect`] tells the kind of a folder; [`write`] reports any of them;
+//!   [`write_run_report`], [`write_compare_report`], [`sweep::write_sweep_report`] one kind.
+//! - [`data`] reads a run folder (columns by header name); [`sweep::data`] a sweep folder.
 //! - [`figures`] defines the figures of a run (the paper's Figures 4–7 and
-//!   more) and of a comparison; [`plot`] draws a figure as PNG and SVG.
-//! - [`html`] writes the report page: summary, inline SVG figures and an
-//!   animation drawn by the page's own script ([`animation`] prepares its data).
+//!   more) and of a comparison, [`sweep::figures`] those of a sweep; [`plot`]
+//!   draws a figure as PNG and SVG.
+//! - [`html`] writes the run and compare pages (summary, inline SVG figures and
+//!   an animation drawn by the page's own script, prepared by [`animation`]);
+//!   [`sweep::report`] the sweep page; [`format`] how they write numbers and text.
+//!
+//! File names, the paper's figures and a run's figures come from `dualarm-io`.
 
 pub mod animation;
-pub mod command;
 pub mod data;
 pub mod figures;
-#[cfg(test)]
-mod geometry_tests;
+pub mod format;
 pub mod html;
 pub mod plot;
+pub mod sweep;
 
 use std::path::{Path, PathBuf};
 
 pub use data::RunData;
+pub use dualarm_io::compare_folder::COMPARISON_FILE;
 
 /// What a report wrote: every figure (PNG and SVG) and the page.
 #[derive(Debug, Clone, PartialEq)]
@@ -50,8 +59,8 @@ pub enum ReportError {
         /// What was wrong, naming the line, field or value.
         message: String,
     },
-    /// The folder is neither a run folder nor a compare folder.
-    #[error("{path}: not a run folder (no timeseries.csv) nor a compare folder (no sub-folder holding one)")]
+    /// The folder is neither a run folder, a compare folder nor a sweep folder.
+    #[error("{path}: not a run folder (no timeseries.csv), a compare folder (no comparison.csv) nor a sweep folder (no sweep.json and results.csv)")]
     NotARunFolder {
         /// The folder.
         path: PathBuf,
@@ -70,10 +79,12 @@ pub enum ReportError {
 }
 
 impl ReportError {
-    pub(crate) fn io(path: &Path, source: std::io::Error) -> Self {
+    /// A file could not be read or written.
+    pub fn io(path: &Path, source: std::io::Error) -> Self {
         ReportError::Io { path: path.to_path_buf(), source }
     }
-    pub(crate) fn format(path: &Path, message: impl Into<String>) -> Self {
+    /// A file's content is wrong.
+    pub fn format(path: &Path, message: impl Into<String>) -> Self {
         ReportError::Format { path: path.to_path_buf(), message: message.into() }
     }
 }
@@ -97,7 +108,8 @@ fn render_all(figs: &[plot::Figure], dir: &Path) -> Result<(Vec<PathBuf>, Vec<pl
 
 /// Writes the figures and `report.html` of the run folder `dir`; the time
 /// plots show `window` (t0, t1) when given, else the whole run.
-pub fn write_run_report(dir: &Path, window: Option<(f64, f64)>) -> Result<ReportFiles, ReportError> {
+pub fn write_run_report(dir: &Path, window: Option<Window>) -> Result<ReportFiles, ReportError> {
+    let window = Window::pair(window);
     let run = RunData::load(dir)?;
     let shown = windowed(&run, window, dir)?;
     let figs = figures::run_figures(&shown);
@@ -111,7 +123,8 @@ pub fn write_run_report(dir: &Path, window: Option<(f64, f64)>) -> Result<Report
 /// Writes the overlay figures and `report.html` of a comparison into `dir`:
 /// `runs` are the variants' labels and run folders (each already holding its
 /// `timeseries.csv`, `summary.json` and `scenario.toml`).
-pub fn write_compare_report(dir: &Path, runs: &[(String, PathBuf)], window: Option<(f64, f64)>) -> Result<ReportFiles, ReportError> {
+pub fn write_compare_report(dir: &Path, runs: &[(String, PathBuf)], window: Option<Window>) -> Result<ReportFiles, ReportError> {
+    let window = Window::pair(window);
     if runs.is_empty() {
         return Err(ReportError::NotARunFolder { path: dir.to_path_buf() });
     }
@@ -155,14 +168,61 @@ fn windowed(run: &RunData, window: Option<(f64, f64)>, dir: &Path) -> Result<Run
 pub enum FolderKind {
     /// A run folder (it holds `timeseries.csv`).
     Run,
-    /// A compare folder: its sub-folders holding a run, labelled by their names, sorted.
+    /// A compare folder: the runs its `comparison.csv` names, with their folders.
     Compare(Vec<(String, PathBuf)>),
+    /// A sweep folder (`sweep.json` and `results.csv`).
+    Sweep,
 }
 
-/// Tells a run folder from a compare folder: one whose `comparison.csv` names
-/// its runs, every one of which must be there whole. A folder that merely
-/// holds run folders (such as `runs/`) is not a comparison: its runs are
-/// unrelated, and the error names them.
+/// The time window of the time plots, `T0,T1` (s): two finite numbers, T0 < T1.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Window {
+    /// T0, s.
+    pub t0: f64,
+    /// T1, s.
+    pub t1: f64,
+}
+
+impl Window {
+    /// Parses `T0,T1` (as `--window` writes it); the error names the value.
+    pub fn parse(text: &str) -> Result<Self, ReportError> {
+        let bad = |m: &str| ReportError::Argument(format!("--window {text}: {m}"));
+        let (a, b) = text.split_once(',').ok_or_else(|| bad("expected T0,T1 (two times in s, e.g. 2.06,3)"))?;
+        let num = |s: &str| s.trim().parse::<f64>().ok().filter(|v| v.is_finite());
+        let (Some(t0), Some(t1)) = (num(a), num(b)) else { return Err(bad("T0 and T1 must be finite numbers (s)")) };
+        Self::new(t0, t1).map_err(|_| bad(&format!("T0 = {t0} must be less than T1 = {t1}")))
+    }
+
+    /// The window `[t0, t1]`, refused unless both are finite and t0 < t1.
+    pub fn new(t0: f64, t1: f64) -> Result<Self, ReportError> {
+        if t0.is_finite() && t1.is_finite() && t0 < t1 {
+            Ok(Self { t0, t1 })
+        } else {
+            Err(ReportError::Argument(format!("window ({t0}, {t1}): expected two finite times in s with t0 < t1")))
+        }
+    }
+
+    fn pair(w: Option<Self>) -> Option<(f64, f64)> {
+        w.map(|w| (w.t0, w.t1))
+    }
+}
+
+/// Writes the report of the folder `dir`, whatever its kind ([`detect`]);
+/// `window` applies to the time plots of runs and comparisons.
+pub fn write(dir: &Path, window: Option<Window>) -> Result<(FolderKind, ReportFiles), ReportError> {
+    let kind = detect(dir)?;
+    let files = match &kind {
+        FolderKind::Run => write_run_report(dir, window)?,
+        FolderKind::Compare(runs) => write_compare_report(dir, runs, window)?,
+        FolderKind::Sweep => sweep::report::write_sweep_report(dir)?,
+    };
+    Ok((kind, files))
+}
+
+/// Tells a run folder, a compare folder (one whose `comparison.csv` names
+/// its runs, every one of which must be there whole) and a sweep folder apart.
+/// A folder that merely holds run folders (such as `runs/`) is not a
+/// comparison: its runs are unrelated, and the error names them.
 pub fn detect(dir: &Path) -> Result<FolderKind, ReportError> {
     let meta = std::fs::metadata(dir).map_err(|e| ReportError::io(dir, e))?;
     if !meta.is_dir() {
@@ -171,8 +231,11 @@ pub fn detect(dir: &Path) -> Result<FolderKind, ReportError> {
     if dir.join(data::TIMESERIES_FILE).is_file() {
         return Ok(FolderKind::Run);
     }
+    if sweep::data::is_sweep_folder(dir) {
+        return Ok(FolderKind::Sweep);
+    }
     if dir.join(COMPARISON_FILE).exists() {
-        return listed_runs(dir).map(FolderKind::Compare);
+        return dualarm_io::compare_folder::listed_runs(dir).map(FolderKind::Compare).map_err(|e| ReportError::Format { path: e.path, message: e.message });
     }
     let mut runs = Vec::new();
     for entry in std::fs::read_dir(dir).map_err(|e| ReportError::io(dir, e))? {
@@ -195,35 +258,6 @@ pub fn detect(dir: &Path) -> Result<FolderKind, ReportError> {
             dir.join(&runs[0]).display()
         ),
     ))
-}
-
-/// The table `dualarm compare` writes beside its run folders.
-pub const COMPARISON_FILE: &str = "comparison.csv";
-
-/// The runs named in `dir/comparison.csv` (its `run` column, in its order);
-/// an error names the first one that is missing or not a whole run folder.
-fn listed_runs(dir: &Path) -> Result<Vec<(String, PathBuf)>, ReportError> {
-    let file = dir.join(COMPARISON_FILE);
-    let bad = |m: String| ReportError::format(&file, m);
-    let mut reader = csv::Reader::from_path(&file).map_err(|e| bad(e.to_string()))?;
-    let k = reader.headers().map_err(|e| bad(e.to_string()))?.iter().position(|h| h == "run").ok_or_else(|| bad("no `run` column".into()))?;
-    let mut runs = Vec::new();
-    for (line, record) in reader.records().enumerate() {
-        let record = record.map_err(|e| bad(e.to_string()))?;
-        let name = record.get(k).unwrap_or_default().to_string();
-        let path = dir.join(&name);
-        if name.is_empty() || name.contains(['/', '\\']) || name == ".." {
-            return Err(bad(format!("line {}: `{name}` is not the name of a run folder", line + 2)));
-        }
-        if let Some(missing) = [data::TIMESERIES_FILE, data::SUMMARY_FILE, data::SCENARIO_FILE].into_iter().find(|f| !path.join(f).is_file()) {
-            return Err(bad(format!("line {}: variant `{name}` is incomplete: {} is missing", line + 2, path.join(missing).display())));
-        }
-        runs.push((name, path));
-    }
-    if runs.is_empty() {
-        return Err(bad("names no run".into()));
-    }
-    Ok(runs)
 }
 
 /// Writes `bytes` to `path` through a temporary file in the same folder and a rename.

@@ -12,8 +12,9 @@ use std::path::{Path, PathBuf};
 use super::data::{SweepData, SweepRow};
 use super::figures::{histograms, scatters, status_counts};
 use super::stats::{stats, BOOTSTRAP_RESAMPLES};
-use crate::report::html::{esc, figures_section, head, sci};
-use crate::report::{plot, ReportError, ReportFiles, REPORT_FILE};
+use crate::format::{esc, sci};
+use crate::html::{figures_section, head};
+use crate::{plot, ReportError, ReportFiles, REPORT_FILE};
 
 const SCRIPT: &str = include_str!("sweep.js");
 
@@ -57,7 +58,7 @@ pub fn write_sweep_report(dir: &Path) -> Result<ReportFiles, ReportError> {
         rendered.push(r);
     }
     let html = dir.join(REPORT_FILE);
-    crate::report::write_atomic(&html, page(&d, &figs, &rendered).as_bytes())?;
+    crate::write_atomic(&html, page(&d, &figs, &rendered).as_bytes())?;
     Ok(ReportFiles { figures: files, html })
 }
 

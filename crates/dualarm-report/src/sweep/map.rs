@@ -7,7 +7,7 @@
 use std::fmt::Write as _;
 
 use super::data::SweepData;
-use crate::report::html::{esc, sci};
+use crate::format::{esc, sci};
 
 /// Bins of a random key's range on a map axis.
 pub const RANDOM_BINS: usize = 8;

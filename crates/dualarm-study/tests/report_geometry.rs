@@ -5,10 +5,10 @@
 
 use std::path::{Path, PathBuf};
 
-use super::data::RunData;
-use super::figures::{compare_figures, run_figures};
-use super::plot::layout::{layout, Rect};
-use super::plot::{render, Figure};
+use dualarm_report::data::RunData;
+use dualarm_report::figures::{compare_figures, run_figures};
+use dualarm_report::plot::layout::{layout, Rect};
+use dualarm_report::plot::{render, Figure};
 
 /// Runs the built-in scenario with `sets` into a fresh folder under the target dir.
 fn run(name: &str, sets: &[&str]) -> PathBuf {
@@ -16,8 +16,8 @@ fn run(name: &str, sets: &[&str]) -> PathBuf {
     let _ = std::fs::remove_dir_all(&dir);
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
     let scenario = dualarm_io::scenario::load(None, &sets).expect("scenario");
-    let (ex, _) = crate::run::prepare(&scenario).expect("prepare");
-    crate::run::run_into(ex, &dir, true).expect("run");
+    let ex = dualarm_study::prepare(&scenario).expect("prepare").experiment;
+    dualarm_study::run::run_into(ex, &dir, dualarm_study::run::RunOptions::default()).expect("run");
     dir
 }
 
@@ -88,7 +88,7 @@ fn run_and_compare_figures_keep_legends_off_the_data() {
     let figs_b = run_figures(&b);
     assert!(figs_b.iter().all(|f| f.marks.len() == 1), "every time plot of a dropped run marks the drop");
     let slip = figs_b.iter().find(|f| f.stem == "grasp_motion").expect("grasp_motion of the friction plant");
-    let td = super::figures::drop_time(&b).expect("dropped");
+    let td = dualarm_report::figures::drop_time(&b).expect("dropped");
     for s in slip.panels.iter().flat_map(|p| &p.series) {
         assert!(s.t.iter().zip(&s.y).all(|(t, y)| *t < td || y.is_nan()), "slip/gap samples after the drop are masked");
     }
@@ -103,7 +103,7 @@ fn run_and_compare_figures_keep_legends_off_the_data() {
 
 #[test]
 fn a_value_keeps_its_colour_in_every_compare() {
-    use super::figures::variant_colors;
+    use dualarm_report::figures::variant_colors;
     let one = variant_colors(&["kind=paper", "kind=eq14", "kind=computed-torque"]);
     let two = variant_colors(&["kind=computed-torque", "kind=paper"]);
     assert_eq!(one[0], two[1]);
@@ -119,27 +119,24 @@ fn a_value_keeps_its_colour_in_every_compare() {
 
 #[test]
 fn sweep_figures_keep_legends_off_the_data() {
-    use crate::sweep::data::SweepData;
+    use dualarm_report::sweep::data::SweepData;
     let dir = std::env::temp_dir().join(format!("dualarm-geometry-{}-sweep", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
-    let args = crate::sweep::SweepArgs {
-        scenario: crate::args::ScenarioArgs { scenario: None, sets: vec!["sim.dt=1e-4".into(), "sim.duration=0.012".into()] },
+    let spec = dualarm_study::sweep::SweepSpec {
+        source: dualarm_study::source::ScenarioSource::builtin(&["sim.dt=1e-4".into(), "sim.duration=0.012".into()]),
         grid: vec!["plant.kind=rigid,friction".into()],
         random: vec!["model.deviation=uniform(0,0.5)".into()],
         samples: 4,
         seed: 5,
-        jobs: Some(2),
         shard: None,
-        out: Some(dir.clone()),
-        no_plots: true,
-        rerun: None,
     };
-    crate::sweep::execute(&args).expect("sweep");
+    let prepared = dualarm_study::sweep::prepare_sweep(&spec).expect("sweep arguments");
+    dualarm_study::sweep::open_sweep(prepared, &dir, Some(2)).expect("sweep folder").run(false, &|_, _| {}).expect("sweep");
     let d = SweepData::load(&dir).unwrap();
     assert!(d.rows.iter().any(|r| r.status == "dropped"), "the friction cell drops the object");
-    let mut figs = crate::sweep::figures::scatters(&d);
+    let mut figs = dualarm_report::sweep::figures::scatters(&d);
     assert!(figs[0].panels[0].series.iter().any(|s| s.label.starts_with("dropped (")), "dropped runs are drawn and counted");
-    figs.push(crate::sweep::figures::histograms(&d));
+    figs.push(dualarm_report::sweep::figures::histograms(&d));
     for f in &figs {
         check_figure(f, &dir);
     }

@@ -14,10 +14,10 @@ use std::sync::OnceLock;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 
-use super::{temp_name, write_atomic, ReportError};
+use crate::{temp_name, write_atomic, ReportError};
 
 /// DejaVu Sans (its licence is beside it in `assets/`).
-static FONT: &[u8] = include_bytes!("../../../assets/DejaVuSans.ttf");
+static FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
 
 /// The most points one curve keeps: min/max decimation per bucket keeps every
 /// peak a figure of ≤ 1000 px width can show.

@@ -4,10 +4,16 @@
 
 use std::path::{Path, PathBuf};
 
-use super::journal::{read_manifest, Manifest, MANIFEST, RESULTS};
-use super::plan::Random;
-use crate::commands::compare::{combination, combination_count, Vary, FIGURES};
-use crate::report::ReportError;
+use dualarm_io::grid::{combination, combination_count, Random, Vary};
+pub use dualarm_io::sweep_folder::is_sweep_folder;
+use dualarm_io::sweep_folder::{read_manifest, Manifest, MANIFEST, RESULTS};
+
+use crate::ReportError;
+
+/// The figures' names, the columns of results.csv after the status.
+fn figure_names() -> impl Iterator<Item = &'static str> {
+    dualarm_io::figures::FIGURES.iter().map(|f| f.name)
+}
 
 /// One row of results.csv.
 #[derive(Debug, Clone, PartialEq)]
@@ -18,7 +24,7 @@ pub struct SweepRow {
     pub values: Vec<String>,
     /// `ok`, `dropped` or `failed`.
     pub status: String,
-    /// The figures, in the order of [`FIGURES`] (NaN where undefined).
+    /// The figures, in the order of [`dualarm_io::figures::FIGURES`] (NaN where undefined).
     pub metrics: Vec<f64>,
     /// Why a run failed, or when it dropped the object.
     pub error: String,
@@ -52,11 +58,6 @@ pub struct SweepData {
     pub rows: Vec<SweepRow>,
 }
 
-/// Whether `dir` holds a sweep (its manifest and results.csv).
-pub fn is_sweep_folder(dir: &Path) -> bool {
-    dir.join(MANIFEST).is_file() && dir.join(RESULTS).is_file()
-}
-
 impl SweepData {
     /// Reads `dir/sweep.json` and `dir/results.csv`.
     pub fn load(dir: &Path) -> Result<Self, ReportError> {
@@ -73,7 +74,7 @@ impl SweepData {
         let run_c = col("run")?;
         let key_c = keys.iter().map(|k| col(k)).collect::<Result<Vec<_>, _>>()?;
         let status_c = col("status")?;
-        let metric_c = FIGURES.iter().map(|k| col(k)).collect::<Result<Vec<_>, _>>()?;
+        let metric_c = figure_names().map(col).collect::<Result<Vec<_>, _>>()?;
         let error_c = col("error")?;
         let mut rows = Vec::new();
         for (line, rec) in reader.records().enumerate() {
@@ -103,8 +104,8 @@ impl SweepData {
             .collect()
     }
 
-    /// Column `metric` of [`FIGURES`] by name.
+    /// The index of figure `name` in a row's metrics ([`dualarm_io::figures::FIGURES`]).
     pub fn metric_index(name: &str) -> Option<usize> {
-        FIGURES.iter().position(|f| *f == name)
+        figure_names().position(|f| f == name)
     }
 }

@@ -5,8 +5,8 @@
 //! histograms of the largest errors and torque per cell (`sweep_histograms`).
 
 use super::data::{Cell, SweepData};
-use crate::report::figures::variant_colors;
-use crate::report::plot::{Figure, Marker, Panel, Series, Stroke, BLACK_INDEX, MARKERS};
+use crate::figures::variant_colors;
+use crate::plot::{Figure, Marker, Panel, Series, Stroke, BLACK_INDEX, MARKERS};
 
 /// The panels of a scatter, row by row: (results.csv column, axis name).
 pub const SCATTER: [(&str, &str); 8] = [
@@ -73,7 +73,7 @@ pub fn scatters(d: &SweepData) -> Vec<Figure> {
             .collect();
         let counts = status_counts(d);
         figs.push(Figure {
-            stem: format!("sweep_{}", crate::output::safe_name(&r.key)),
+            stem: format!("sweep_{}", dualarm_io::folder::safe_name(&r.key)),
             title: format!("The runs against {}", r.key),
             caption: format!(
                 "Every run's figures against its draw of {} (uniform on [{}, {}]); one colour and marker per grid cell, points not joined (the draws have no order). Dropped runs are ringed, failed runs crossed ({} ok, {} dropped, {} failed; a failed run without values is listed in the table of failed runs).",

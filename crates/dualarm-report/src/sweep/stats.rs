@@ -5,7 +5,7 @@
 //! resamples drawn from the sweep's counter-based generator with a fixed
 //! seed, so the report is the same bytes every time).
 
-use super::plan::uniform01;
+use dualarm::random::uniform01;
 
 /// Bootstrap resamples.
 pub const BOOTSTRAP_RESAMPLES: usize = 1000;
