@@ -5,6 +5,7 @@ last printed digit of timeseries.csv), the same files, the same messages."""
 import json
 import pickle
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -30,10 +31,13 @@ def assert_run_equals_csv(run, csv_path):
 def assert_summary_equals_json(run, path):
     expected = json.loads(path.read_text())
     got = run.summary
+    # exactly summary.json's keys, in its order (one writer for both)
+    assert list(got) == list(expected)
     for key, value in got.items():
-        if key == "wall_time_s":
-            continue
+        if key in ("wall_time_s", "run_id", "files"):
+            continue  # timing, and what only a written folder has
         assert value == expected[key], key
+    assert got["run_id"] is None and got["files"] is None
 
 
 def test_reference_run_equals_the_cli(cli, tmp_path):
@@ -129,18 +133,31 @@ def test_scenario_pickles_and_round_trips_through_toml():
 
 
 def test_runs_in_threads_release_the_gil():
-    s = dualarm.Scenario().set("sim.duration", 0.5)
-    results = [None] * 4
+    s = dualarm.Scenario().set("sim.duration", 1.0)
+    span = {}
+    ticks = []
+    done = threading.Event()
 
-    def work(i):
-        results[i] = dualarm.run(s).summary["max_abs_error"]
+    def work():
+        span["start"] = time.perf_counter()
+        span["summary"] = dualarm.run(s).summary["max_abs_error"]
+        span["end"] = time.perf_counter()
+        done.set()
 
-    threads = [threading.Thread(target=work, args=(i,)) for i in range(4)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    assert all(r == results[0] for r in results)
+    def python_loop():
+        # pure Python: it runs only while no other thread holds the GIL
+        while not done.is_set():
+            ticks.append(time.perf_counter())
+
+    a, b = threading.Thread(target=work), threading.Thread(target=python_loop)
+    a.start()
+    b.start()
+    a.join()
+    b.join()
+    inside = [t for t in ticks if span["start"] < t < span["end"]]
+    # while the run simulates, the other thread keeps running Python: the two overlap
+    assert len(inside) > 100, f"{len(inside)} Python steps of the other thread during a {span['end'] - span['start']:.3f} s run"
+    assert span["summary"] == dualarm.run(s).summary["max_abs_error"]
 
 
 def test_to_pandas_or_import_error():
