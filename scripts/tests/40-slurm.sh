@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The README's Slurm job array on a real scheduler: starts munge and a one-node
+# The Slurm job array of docs/sweeps.md on a real scheduler: starts munge and a one-node
 # Slurm cluster on this machine (slurmctld + slurmd, a minimal slurm.conf in a
 # temporary folder), submits examples/slurm/sweep_array.sh (the script the
-# README shows) as a 4-task array over a small sweep, waits for it (bounded),
+# docs/sweeps.md shows) as a 4-task array over a small sweep, waits for it (bounded),
 # merges the shards and checks the merged results.csv equals a single-process
 # sweep byte for byte; then stops the daemons. Slurm and munge come from
 # scripts/setup/40-slurm.sh.
@@ -83,7 +83,7 @@ for i in $(seq 100); do
 done
 sinfo -h -o %T 2>/dev/null | grep -qE '^(idle|mixed|allocated)' || fail "the node did not come up: $(sinfo 2>&1 | tr '\n' ' ')"
 
-# the README's job array, small: 4 tasks of one CPU, one draw each
+# docs/sweeps.md's job array, small: 4 tasks of one CPU, one draw each
 SAMPLES=4
 start=$(date +%s)
 ( cd "$T" && DUALARM="$DUALARM" SAMPLES=$SAMPLES OUT="$T/shards" timeout 300 \

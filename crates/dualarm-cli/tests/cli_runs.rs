@@ -11,6 +11,11 @@ const ISSUE2_COLUMNS: [&str; 25] = [
     "q2", "q3", "q4", "q5", "q6",
 ];
 
+/// The unit the table prints for an error axis.
+fn header_unit(axis: &str) -> String {
+    if axis == "theta" { "rad" } else { "m" }.to_string()
+}
+
 fn csv_lines(dir: &Path) -> Vec<String> {
     std::fs::read_to_string(dir.join("timeseries.csv")).unwrap().lines().map(String::from).collect()
 }
@@ -44,9 +49,11 @@ fn default_run_prints_its_errors_beside_the_papers_and_writes_every_file() {
     let dir = scratch("default_run");
     let out = dualarm_in(Some(&dir), &["run"]);
     assert_eq!(out.code, 0, "{}", out.stderr);
-    for label in ["max |e_x|", "max |e_y|", "max |e_theta|", "5.000e-3", "6.000e-4", "1.500e-2"] {
-        assert!(out.stdout.contains(label), "{label} missing from\n{}", out.stdout);
-    }
+    // the printed rows hold this run's figures beside the paper's
+    let sm_printed = |label: &str| -> Vec<String> {
+        let line = out.stdout.lines().find(|l| l.starts_with(label)).unwrap_or_else(|| panic!("{label} missing from\n{}", out.stdout));
+        line[label.len()..].split_whitespace().map(String::from).collect()
+    };
     let runs: Vec<_> = std::fs::read_dir(dir.join("runs")).unwrap().map(|e| e.unwrap().path()).collect();
     assert_eq!(runs.len(), 1);
     let run = &runs[0];
@@ -58,10 +65,19 @@ fn default_run_prints_its_errors_beside_the_papers_and_writes_every_file() {
     }
     assert!(files.iter().all(|f| !f.ends_with(".tmp")), "{files:?}");
     let sm = summary(run);
-    for key in ["max_abs_error", "final_abs_error"] {
-        for axis in ["x", "y", "theta"] {
-            assert!(sm[key][axis].as_f64().unwrap() >= 0.0, "{key}.{axis}");
-        }
+    // the figures are those of the recorded rows: the largest and the last |e|
+    let lines = csv_lines(run);
+    let header: Vec<&str> = lines[0].split(',').collect();
+    for (axis, col, label, paper) in
+        [("x", "e_x", "max |e_x|", "5.000e-3"), ("y", "e_y", "max |e_y|", "6.000e-4"), ("theta", "e_theta", "max |e_theta|", "1.500e-2")]
+    {
+        let k = header.iter().position(|h| *h == col).unwrap();
+        let e: Vec<f64> = lines[1..].iter().map(|l| l.split(',').nth(k).unwrap().parse::<f64>().unwrap().abs()).collect();
+        let max = e.iter().cloned().fold(0.0, f64::max);
+        assert_eq!(sm["max_abs_error"][axis].as_f64().unwrap(), max, "max_abs_error.{axis}");
+        assert_eq!(sm["final_abs_error"][axis].as_f64().unwrap(), e[e.len() - 1], "final_abs_error.{axis}");
+        let printed = sm_printed(label);
+        assert_eq!(printed, [header_unit(axis), format!("{max:.3e}"), paper.to_string()], "{label}");
     }
     assert!(sm["min_normal_force"]["f1"].is_f64() && sm["min_normal_force"]["f2"].is_f64());
     assert!(sm["max_abs_torque"].as_f64().unwrap() > 0.0);
@@ -264,4 +280,29 @@ fn a_dropped_object_is_an_outcome_not_a_failure() {
     assert_eq!(sm["status"], "ok");
     assert!(sm["dropped_at"].is_null());
     assert_eq!(sm["steps"], 500);
+}
+
+#[test]
+fn two_default_runs_started_at_once_land_in_two_folders() {
+    let dir = scratch("concurrent_default");
+    let spawn = || {
+        std::process::Command::new(env!("CARGO_BIN_EXE_dualarm"))
+            .args(["run", "--set", "sim.duration=0.05", "--no-plots"])
+            .current_dir(&dir)
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap()
+    };
+    let (a, b) = (spawn(), spawn());
+    for child in [a, b] {
+        let o = child.wait_with_output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let runs: Vec<_> = std::fs::read_dir(dir.join("runs")).unwrap().map(|e| e.unwrap().path()).collect();
+    assert_eq!(runs.len(), 2, "{runs:?}");
+    for r in &runs {
+        assert_eq!(summary(r)["status"], "ok", "{}", r.display());
+        assert!(r.join("timeseries.csv").is_file());
+    }
 }

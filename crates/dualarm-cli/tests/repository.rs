@@ -2,13 +2,14 @@
 //! it, and every relative link in its Markdown files (and every citation
 //! of a page under docs, in any file) resolves to a tracked file and, where
 //! an anchor (`#the-grasp-maps`) or a section title (`, *The grasp maps*`)
-//! is given, to a heading of that file.
+//! is given, to a heading of that file. And no module of a crate imports a
+//! module that imports it back (the crates are layered, so are their modules).
 //!
 //! The patterns are assembled at run time, so this file is scanned like any
 //! other without matching itself. Each check first proves on planted text
 //! that it can fail.
 
-use std::collections::{BTreeSet, HashMap};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -476,4 +477,153 @@ fn every_relative_markdown_link_and_cited_anchor_resolves() {
     assert!(tree.anchors.contains_key(&format!("{docs}model.md")) && tree.anchors.contains_key("README.md"), "the Markdown files were not read");
     assert!(links >= 10, "only {links} links found in the Markdown files: the parser is broken");
     assert!(broken.is_empty(), "{} broken link(s) or citation(s):\n{}", broken.len(), broken.join("\n"));
+}
+
+/// The module a source file is: `src/lib.rs` and `src/main.rs` the crate root
+/// (""), `src/a.rs` and `src/a/mod.rs` "a", `src/a/b.rs` "a::b".
+fn module_of(rel: &str) -> Option<String> {
+    let inner = rel.split_once("/src/")?.1.strip_suffix(".rs")?;
+    let parts: Vec<&str> = inner.split('/').collect();
+    let parts: Vec<&str> = match parts.as_slice() {
+        [one] if *one == "lib" || *one == "main" => vec![],
+        [rest @ .., last] if *last == "mod" => rest.to_vec(),
+        all => all.to_vec(),
+    };
+    Some(parts.join("::"))
+}
+
+/// The module paths `text` refers to through `crate::…` and `super::…`
+/// (a `{a, b}` group expanded one level), resolved against module `me`.
+fn referenced_paths(me: &str, text: &str) -> Vec<Vec<String>> {
+    let mut out = Vec::new();
+    // code without comments (a `//` not after `:`, so URLs stay)
+    let strip = |l: &str| -> String {
+        let b = l.as_bytes();
+        let cut = (0..b.len().saturating_sub(1)).find(|&k| b[k] == b'/' && b[k + 1] == b'/' && (k == 0 || b[k - 1] != b':'));
+        cut.map_or(l, |k| &l[..k]).to_string()
+    };
+    let code: String = text.lines().map(strip).collect::<Vec<_>>().join("\n");
+    let bytes = code.as_bytes();
+    let ident = |c: u8| c.is_ascii_alphanumeric() || c == b'_';
+    let mut i = 0;
+    while i < bytes.len() {
+        let rest = &code[i..];
+        let start_ok = i == 0 || !ident(bytes[i - 1]) && bytes[i - 1] != b':';
+        let (mut base, skip): (Vec<String>, usize) = if start_ok && rest.starts_with("crate::") {
+            (vec![], 7)
+        } else if start_ok && rest.starts_with("super::") {
+            let mut b: Vec<String> = me.split("::").filter(|s| !s.is_empty()).map(String::from).collect();
+            b.pop();
+            let mut k = 7;
+            while code[i + k..].starts_with("super::") {
+                b.pop();
+                k += 7;
+            }
+            (b, k)
+        } else {
+            i += code[i..].chars().next().map_or(1, char::len_utf8);
+            continue;
+        };
+        i += skip;
+        // the path after it: idents joined by ::, maybe ending in a {group}
+        loop {
+            let seg: String = code[i..].bytes().take_while(|c| ident(*c)).map(char::from).collect();
+            if !seg.is_empty() {
+                base.push(seg.clone());
+                i += seg.len();
+                if code[i..].starts_with("::") {
+                    i += 2;
+                    continue;
+                }
+                out.push(base.clone());
+                break;
+            }
+            if code[i..].starts_with('{') {
+                let end = code[i..].find('}').map_or(code.len(), |e| i + e);
+                for item in code[i + 1..end].split(',') {
+                    let item = item.trim();
+                    let first: Vec<String> = item.split("::").map(|s| s.trim().to_string()).filter(|s| !s.is_empty() && s.bytes().all(ident)).collect();
+                    let mut p = base.clone();
+                    p.extend(first);
+                    out.push(p);
+                }
+                i = end;
+            }
+            break;
+        }
+    }
+    out
+}
+
+#[test]
+fn no_module_imports_a_module_that_imports_it_back() {
+    let root = repo_root();
+    let files = tracked_files(&root);
+    // per crate: module name -> the modules it refers to
+    let mut crates: BTreeMap<String, BTreeMap<String, BTreeSet<String>>> = BTreeMap::new();
+    for rel in files.iter().filter(|f| f.starts_with("crates/") && f.contains("/src/") && f.ends_with(".rs")) {
+        let krate = rel.split('/').nth(1).unwrap_or_default().to_string();
+        let Some(me) = module_of(rel) else { continue };
+        let text = text_of(&root, rel).unwrap_or_default();
+        let entry = crates.entry(krate).or_default();
+        entry.entry(me.clone()).or_default();
+        for p in referenced_paths(&me, &text) {
+            entry.get_mut(&me).unwrap().insert(p.join("::"));
+        }
+    }
+    let mut cycles = Vec::new();
+    for (krate, modules) in &crates {
+        let names: BTreeSet<&String> = modules.keys().collect();
+        // a path refers to the longest module it starts with; the crate root and
+        // a module's own ancestors (facades that re-export) are not edges
+        let target = |path: &str| -> Option<String> {
+            let segs: Vec<&str> = path.split("::").collect();
+            (1..=segs.len()).rev().map(|n| segs[..n].join("::")).find(|m| names.contains(m))
+        };
+        let mut edges: BTreeMap<&String, BTreeSet<String>> = BTreeMap::new();
+        for (me, refs) in modules {
+            for r in refs {
+                let Some(t) = target(r) else { continue };
+                let ancestor = t.is_empty() || me == &t || me.starts_with(&format!("{t}::"));
+                if !ancestor {
+                    edges.entry(me).or_default().insert(t);
+                }
+            }
+        }
+        // a cycle: a module that reaches itself
+        for start in modules.keys() {
+            let mut stack = vec![(start.clone(), vec![start.clone()])];
+            let mut seen = BTreeSet::new();
+            while let Some((m, path)) = stack.pop() {
+                for next in edges.get(&m).into_iter().flatten() {
+                    if next == start {
+                        let mut c = path.clone();
+                        c.push(next.clone());
+                        cycles.push(format!("{krate}: {}", c.join(" -> ")));
+                    } else if seen.insert(next.clone()) {
+                        let mut p = path.clone();
+                        p.push(next.clone());
+                        stack.push((next.clone(), p));
+                    }
+                }
+            }
+        }
+    }
+    cycles.sort();
+    cycles.dedup();
+    assert!(cycles.is_empty(), "modules that import a module that imports them back:\n{}", cycles.join("\n"));
+}
+
+#[test]
+fn the_import_reader_finds_a_cycle() {
+    assert_eq!(module_of("crates/x/src/a/mod.rs").as_deref(), Some("a"));
+    assert_eq!(module_of("crates/x/src/a/b.rs").as_deref(), Some("a::b"));
+    assert_eq!(module_of("crates/x/src/lib.rs").as_deref(), Some(""));
+    let refs = referenced_paths("a::b", "use super::c::X;\nuse crate::{d::Y, e};\nlet z = crate::f::g(1); // crate::ignored\n");
+    let refs: Vec<String> = refs.iter().map(|p| p.join("::")).collect();
+    assert!(
+        refs.contains(&"a::c::X".to_string()) && refs.contains(&"d::Y".to_string()) && refs.contains(&"e".to_string()) && refs.contains(&"f::g".to_string()),
+        "{refs:?}"
+    );
+    assert!(!refs.iter().any(|r| r.contains("ignored")));
 }

@@ -129,3 +129,32 @@ fn bad_arguments_exit_2_with_a_clear_message() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("different sweep (its --seed differ"), "{}", String::from_utf8_lossy(&o.stderr));
 }
+
+#[test]
+fn a_sweep_row_refuses_what_a_run_refuses() {
+    // an end pose out of reach: `run` refuses it before simulating
+    let end = "trajectory.end=[3.5,1.6,0]";
+    let run = bin().args(["run", "--set", end, "--set", "sim.duration=0.2", "--no-plots", "--out"]).arg(tmp("unreachable-run")).output().unwrap();
+    assert_eq!(run.status.code(), Some(2));
+    let message = String::from_utf8_lossy(&run.stderr);
+    assert!(message.contains("the planned path (trajectory.*) cannot be followed"), "{message}");
+    // the same value as a grid row: a failed row naming the same reason, nothing simulated
+    let dir = tmp("unreachable-sweep");
+    let args: Vec<String> = ["sweep", "--grid", &format!("{end},[1.2,1.9,0.349]"), "--set", "sim.duration=0.2", "--no-plots", "--jobs", "1", "--out"]
+        .iter()
+        .map(|s| s.to_string())
+        .chain([dir.display().to_string()])
+        .collect();
+    run_ok(&args);
+    let r = results(&dir);
+    let mut rows = csv::Reader::from_reader(r.as_bytes());
+    let header = rows.headers().unwrap().clone();
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let recs: Vec<csv::StringRecord> = rows.records().map(|r| r.unwrap()).collect();
+    assert_eq!(recs.len(), 2);
+    assert_eq!(&recs[0][col("status")], "failed");
+    assert!(recs[0][col("error")].contains("the planned path (trajectory.*) cannot be followed"), "{}", &recs[0][col("error")]);
+    assert_eq!(&recs[0][col("steps")], "NaN", "nothing was simulated");
+    assert_eq!(&recs[1][col("status")], "ok");
+    assert_eq!(&recs[1][col("steps")], "200", "steps taken, as comparison.csv and summary.json count them");
+}

@@ -146,7 +146,7 @@ pub fn unbuilt_csv() -> Vec<String> {
 pub fn markdown_table() -> String {
     let mut out = String::from("| column | summary.json | unit | meaning |\n|---|---|---|---|\n");
     for f in &FIGURES {
-        out.push_str(&format!("| `{}` | `{}` | {} | {} |\n", f.name, f.json, f.unit, f.meaning));
+        out.push_str(&format!("| `{}` | `{}` | {} | {} |\n", f.name, f.json, f.unit, f.meaning.replace('|', "\\|")));
     }
     out
 }

@@ -94,7 +94,7 @@ pub const KEYS: &[Key] = &[
     Key {
         path: "sim.integrator",
         unit: "-",
-        meaning: "\"rk4\" (explicit, the default) or \"ros2\" (linearly implicit in the pad contact forces, 2nd order; README Benchmarks)",
+        meaning: "\"rk4\" (explicit, the default) or \"ros2\" (linearly implicit in the pad contact forces, 2nd order; docs/benchmarks.md)",
         optional: true,
     },
     opt("sim.seed", "", "seed of every noise stream (counter-based: sample k of stream s depends on (seed, s, k) only); omitted: 0"),

@@ -45,7 +45,7 @@ pub struct PyController {
 
 impl PyController {
     fn build(scenario: &dualarm::Scenario) -> PyResult<Self> {
-        let ex = crate::run::prepare(scenario)?;
+        let ex = crate::convert::prepare(scenario)?;
         Ok(Self {
             scenario: scenario.clone(),
             model: ex.model.clone(),

@@ -10,6 +10,7 @@
 
 mod arrays;
 mod controller;
+mod convert;
 mod errors;
 mod model;
 mod run;

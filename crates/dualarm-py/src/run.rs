@@ -12,13 +12,9 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
+use crate::convert::{json_loads, prepare, py_path};
 use crate::errors::{scenario_error, study_error};
 use crate::scenario::PyScenario;
-
-/// Builds and checks a scenario as `dualarm run` does.
-pub fn prepare(scenario: &dualarm::Scenario) -> PyResult<dualarm::Experiment> {
-    dualarm_study::prepare(scenario).map(|p| p.experiment).map_err(scenario_error)
-}
 
 /// The result of a simulation: its figures, its time series and its files.
 ///
@@ -43,16 +39,6 @@ pub fn timeseries_dict<'py>(py: Python<'py>, samples: &[Sample]) -> PyResult<Bou
         d.set_item(c.name, PyArray1::from_vec(py, col))?;
     }
     Ok(d)
-}
-
-/// A path as a `pathlib.Path`.
-pub fn py_path<'py>(py: Python<'py>, p: &std::path::Path) -> PyResult<Bound<'py, PyAny>> {
-    py.import("pathlib")?.getattr("Path")?.call1((p.to_path_buf(),))
-}
-
-/// JSON text as Python objects (`json.loads`).
-pub fn json_loads<'py>(py: Python<'py>, text: &str) -> PyResult<Bound<'py, PyAny>> {
-    py.import("json")?.getattr("loads")?.call1((text,))
 }
 
 #[pymethods]
@@ -116,7 +102,7 @@ impl PyRun {
     /// ``window`` (t0, t1) limits the time plots. Returns report.html's path.
     #[pyo3(signature = (dir, window=None))]
     fn report<'py>(&self, py: Python<'py>, dir: PathBuf, window: Option<(f64, f64)>) -> PyResult<Bound<'py, PyAny>> {
-        let window = crate::study::window(window)?;
+        let window = crate::convert::window(window)?;
         let (run, controller) = (&self.run, self.controller.as_deref());
         let files = py
             .detach(|| {

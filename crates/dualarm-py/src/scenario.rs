@@ -137,7 +137,7 @@ impl PyScenario {
     /// Validates the scenario as ``dualarm check`` does (every range, the
     /// planned path reachable with the grasp); raises ScenarioError if it would not run.
     fn check(&self) -> PyResult<()> {
-        crate::run::prepare(&self.inner).map(drop)
+        crate::convert::prepare(&self.inner).map(drop)
     }
 
     fn __repr__(&self) -> String {

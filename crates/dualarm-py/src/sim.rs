@@ -93,7 +93,7 @@ impl PySim {
     #[new]
     #[pyo3(signature = (scenario, controller="python"))]
     fn new(scenario: &PyScenario, controller: &str) -> PyResult<Self> {
-        let ex = crate::run::prepare(&scenario.inner)?;
+        let ex = crate::convert::prepare(&scenario.inner)?;
         let stepper = ex.plant_stepper();
         let x0 = ex.x0[..ex.system.plant_dim()].to_vec();
         Ok(Self {

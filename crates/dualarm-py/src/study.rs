@@ -9,14 +9,9 @@ use dualarm_study::source::ScenarioSource;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyString};
 
+use crate::convert::{json_loads, py_path, window as to_window};
 use crate::errors::{scenario_error, study_error};
-use crate::run::py_path;
 use crate::scenario::{set_literal, PyScenario};
-
-/// A time window `(t0, t1)` as the report's.
-pub fn window(w: Option<(f64, f64)>) -> PyResult<Option<dualarm_report::Window>> {
-    w.map(|(t0, t1)| dualarm_report::Window::new(t0, t1).map_err(|e| scenario_error(e.to_string()))).transpose()
-}
 
 /// The scenario argument of a study: None (the built-in reference), a path
 /// (str or os.PathLike: a scenario file, as the CLI's SCENARIO), or a
@@ -130,7 +125,7 @@ pub fn compare<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let src = source(scenario, sets)?;
     let varies = strings(Some(vary), "vary")?;
-    let report = if plots { Some(self::window(window)?) } else { None };
+    let report = if plots { Some(to_window(window)?) } else { None };
     let prepared = dualarm_study::compare::prepare_compare(&src, &varies).map_err(study_error)?;
     let target = match out {
         Some(d) => d,
@@ -151,7 +146,7 @@ pub fn compare<'py>(
         e.set_item("status", r.outcome.status())?;
         let text = std::fs::read_to_string(r.outcome.dir.join(dualarm_io::run_folder::SUMMARY_FILE))
             .map_err(|e| pyo3::exceptions::PyOSError::new_err(e.to_string()))?;
-        e.set_item("summary", crate::run::json_loads(py, &text)?)?;
+        e.set_item("summary", json_loads(py, &text)?)?;
         runs.append(e)?;
     }
     d.set_item("runs", runs)?;
@@ -218,7 +213,7 @@ pub fn sweep<'py>(
 #[pyfunction]
 #[pyo3(signature = (dir, window=None))]
 pub fn report<'py>(py: Python<'py>, dir: PathBuf, window: Option<(f64, f64)>) -> PyResult<Bound<'py, PyAny>> {
-    let w = self::window(window)?;
+    let w = to_window(window)?;
     let (_, files) = py.detach(|| dualarm_report::write(&dir, w)).map_err(|e| study_error(e.into()))?;
     py_path(py, &files.html)
 }

@@ -2,7 +2,7 @@
 //! scenario on `plant.kind = "friction"` with `controller.squeeze = "auto"`,
 //! 3 s simulated, every step's sample kept, then its `Summary`; once with RK4
 //! at 1e-4 s (its stability bound forces it) and once with ROS2
-//! (`sim.integrator = "ros2"`) at the steps of README "Benchmarks".
+//! (`sim.integrator = "ros2"`) at the steps of docs/benchmarks.md.
 //! Goal: ≤ 10 ms per run.
 
 use criterion::{criterion_group, criterion_main, Criterion};

@@ -148,6 +148,15 @@ pub fn column(name: &str) -> Option<usize> {
     COLUMNS.iter().position(|c| c.name == name)
 }
 
+/// The markdown table of the columns (name, unit, meaning), as docs/outputs.md holds it.
+pub fn columns_markdown() -> String {
+    let mut out = String::from("| column | unit | meaning |\n|---|---|---|\n");
+    for c in &COLUMNS {
+        out.push_str(&format!("| `{}` | {} | {} |\n", c.name, c.unit, c.meaning.replace('|', "\\|")));
+    }
+    out
+}
+
 /// The column names, in order (the header of `timeseries.csv`).
 pub fn column_names() -> impl Iterator<Item = &'static str> {
     COLUMNS.iter().map(|c| c.name)

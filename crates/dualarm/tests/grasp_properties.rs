@@ -20,8 +20,12 @@ proptest! {
         let mut sc = Scenario::default();
         sc.grasp.offsets = [y1, y2];
         let model = sc.dual_arm().unwrap();
-        let Ok(q) = model.joint_angles(&z) else { return Ok(()) };
-        let Ok(kin) = GraspKinematics::new(&model, &z, &z_dot, q, 1e-3) else { return Ok(()) };
+        let q = model.joint_angles(&z);
+        prop_assume!(q.is_ok(), "not a graspable pose");
+        let q = q.unwrap();
+        let kin = GraspKinematics::new(&model, &z, &z_dot, q, 1e-3);
+        prop_assume!(kin.is_ok(), "not a graspable pose");
+        let kin = kin.unwrap();
         let e = model.grasp.grasp_matrix(dualarm::linalg::SinCos::of(z.z));
         let jbt = model.grasp.force_jacobian_t(dualarm::linalg::SinCos::of(z.z), &kin.j);
         let mut at = nalgebra::SMatrix::<f64, 3, 6>::zeros();
@@ -45,11 +49,15 @@ proptest! {
     fn a_maps_velocities_and_accelerations((z, z_dot) in reference_pose(), z_ddot in proptest::array::uniform3(-2.0f64..2.0)) {
         let model = Scenario::default().dual_arm().unwrap();
         let z_ddot = Vector3::from(z_ddot);
-        let Ok(q) = model.joint_angles(&z) else { return Ok(()) };
+        let q = model.joint_angles(&z);
+        prop_assume!(q.is_ok(), "not a graspable pose");
+        let q = q.unwrap();
         // away from singular poses: near a folded elbow (q_2 → ±π) q(t)'s third
         // derivative grows like 1/sin³ q_2 and the central differences below lose
         // their accuracy, while A stays exact (found by CI at σ_min ≈ 0.03)
-        let Ok(kin) = GraspKinematics::new(&model, &z, &z_dot, q, 0.1) else { return Ok(()) };
+        let kin = GraspKinematics::new(&model, &z, &z_dot, q, 0.1);
+        prop_assume!(kin.is_ok(), "not a graspable pose");
+        let kin = kin.unwrap();
         // along z(t) = z + ż t + ½ z̈ t², q(t) by inverse kinematics
         let h = 1e-5;
         let at = |t: f64| model.joint_angles(&(z + z_dot * t + 0.5 * z_ddot * t * t)).unwrap();

@@ -27,7 +27,9 @@ proptest! {
         tau in proptest::array::uniform6(-40.0f64..40.0),
     ) {
         let p = plant();
-        let Ok(kin) = p.kinematics(&Vector3::new(x, y, th), &Vector3::from(z_dot)) else { return Ok(()) };
+        let kin = p.kinematics(&Vector3::new(x, y, th), &Vector3::from(z_dot));
+        prop_assume!(kin.is_ok(), "not a graspable pose");
+        let kin = kin.unwrap();
         let tau = Vector6::from(tau);
         let (z_ddot, w) = p.forward_dynamics(&kin, &tau);
         let (z_ddot2, w2) = constrained_dynamics(p.model(), &kin, &tau);

@@ -1,6 +1,6 @@
 //! The ROS2 integrator (`sim.integrator = "ros2"`) on the pad plant's
 //! reference (`squeeze = "auto"`, 3 s) against RK4 at 1e-4 s, and its
-//! stability at a step 10× past RK4's bound (README "Benchmarks" quotes the
+//! stability at a step 10× past RK4's bound (docs/benchmarks.md quotes the
 //! figures against a fine RK4 reference at 2.5e-5 s).
 
 use dualarm::record::{column, Recorder, Sample};

@@ -299,7 +299,7 @@ impl PadPlant {
     /// its stability bound [`PadPlant::stable_step`] (allocates: set-up
     /// only); ROS2, which treats the pads implicitly and has no stability bound
     /// from them, takes 5e-4 s, where its trajectory stays within 1e-4 m of
-    /// fine RK4 in the squeeze's onset and 1e-5 m after (README "Benchmarks").
+    /// fine RK4 in the squeeze's onset and 1e-5 m after (docs/benchmarks.md).
     pub fn suggested_step(&self, integrator: crate::sim::Integrator, x: &[f64]) -> f64 {
         match integrator {
             crate::sim::Integrator::Rk4 => 1e-4f64.min(0.9 * self.stable_step(x)),
