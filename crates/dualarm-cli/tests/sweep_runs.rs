@@ -134,13 +134,19 @@ fn bad_arguments_exit_2_with_a_clear_message() {
 fn a_sweep_row_refuses_what_a_run_refuses() {
     // an end pose out of reach: `run` refuses it before simulating
     let end = "trajectory.end=[3.5,1.6,0]";
-    let run = bin().args(["run", "--set", end, "--set", "sim.duration=0.2", "--no-plots", "--out"]).arg(tmp("unreachable-run")).output().unwrap();
+    // (the path reaches it within the run: trajectory.duration = sim.duration)
+    let run = bin()
+        .args(["run", "--set", end, "--set", "trajectory.duration=0.2", "--set", "sim.duration=0.2", "--no-plots", "--out"])
+        .arg(tmp("unreachable-run"))
+        .output()
+        .unwrap();
     assert_eq!(run.status.code(), Some(2));
     let message = String::from_utf8_lossy(&run.stderr);
     assert!(message.contains("the planned path (trajectory.*) cannot be followed"), "{message}");
     // the same value as a grid row: a failed row naming the same reason, nothing simulated
     let dir = tmp("unreachable-sweep");
-    let args: Vec<String> = ["sweep", "--grid", &format!("{end},[1.2,1.9,0.349]"), "--set", "sim.duration=0.2", "--no-plots", "--jobs", "1", "--out"]
+    let grid = format!("{end},[1.2,1.9,0.349]");
+    let args: Vec<String> = ["sweep", "--grid", &grid, "--set", "trajectory.duration=0.2", "--set", "sim.duration=0.2", "--no-plots", "--jobs", "1", "--out"]
         .iter()
         .map(|s| s.to_string())
         .chain([dir.display().to_string()])
