@@ -65,7 +65,8 @@ pub struct CompareFolderError {
 pub fn listed_runs(dir: &Path) -> Result<Vec<(String, PathBuf)>, CompareFolderError> {
     let file = dir.join(COMPARISON_FILE);
     let bad = |m: String| CompareFolderError { path: file.clone(), message: m };
-    let mut reader = csv::Reader::from_path(&file).map_err(|e| bad(e.to_string()))?;
+    let opened = crate::read::open_regular(&file, crate::read::MAX_COMPARISON_BYTES).map_err(|e| bad(e.message))?;
+    let mut reader = csv::Reader::from_reader(opened);
     let k = reader.headers().map_err(|e| bad(e.to_string()))?.iter().position(|h| h == "run").ok_or_else(|| bad("no `run` column".into()))?;
     let mut runs = Vec::new();
     for (line, record) in reader.records().enumerate() {
@@ -84,4 +85,28 @@ pub fn listed_runs(dir: &Path) -> Result<Vec<(String, PathBuf)>, CompareFolderEr
         return Err(bad("names no run".into()));
     }
     Ok(runs)
+}
+
+/// Checks that `dir` is a comparison folder dualarm wrote, and nothing else:
+/// its `comparison.csv` names its runs, each a run folder dualarm wrote
+/// ([`crate::run_folder::replaceable_run`]), and every other entry is the
+/// table or a file of its report. What `--force` may replace.
+pub fn replaceable_compare(dir: &Path) -> Result<(), String> {
+    if !dir.join(COMPARISON_FILE).is_file() {
+        return Err(format!("has no {COMPARISON_FILE}: not a comparison folder that dualarm wrote"));
+    }
+    let runs = listed_runs(dir).map_err(|e| e.to_string())?;
+    for (_, path) in &runs {
+        crate::run_folder::replaceable_run(path).map_err(|why| format!("{}: {why}", path.display()))?;
+    }
+    for entry in std::fs::read_dir(dir).map_err(|e| format!("cannot list {}: {e}", dir.display()))? {
+        let entry = entry.map_err(|e| format!("cannot list {}: {e}", dir.display()))?;
+        let name = entry.file_name().to_string_lossy().into_owned();
+        let listed = runs.iter().any(|(r, _)| *r == name);
+        let is_file = entry.file_type().is_ok_and(|t| t.is_file());
+        if !(listed || (is_file && (name == COMPARISON_FILE || crate::run_folder::is_report_file(&name)))) {
+            return Err(format!("holds {}, which dualarm did not write", entry.path().display()));
+        }
+    }
+    Ok(())
 }

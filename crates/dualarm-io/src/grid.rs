@@ -41,7 +41,7 @@ pub fn refuse_repeated_keys(keys: &[String], flag: &str) -> Result<(), ConfigErr
         for b in &keys[..i] {
             if nested(a, b) || nested(b, a) {
                 let what = if a == b { format!("key `{a}` is given twice") } else { format!("keys `{b}` and `{a}` overlap") };
-                return Err(ConfigError::Invalid(format!("{flag}: {what}; give each key once, with all its values (KEY=V1,V2,...)")));
+                return Err(ConfigError::Argument(format!("{flag}: {what}; give each key once, with all its values (KEY=V1,V2,...)")));
             }
         }
     }
@@ -93,7 +93,7 @@ pub fn combination(varies: &[Vary], mut index: usize) -> Vec<(String, String)> {
 pub fn combinations(varies: &[Vary], max: usize) -> Result<Vec<Vec<(String, String)>>, ConfigError> {
     let n = combination_count(varies).filter(|&n| n <= max).ok_or_else(|| {
         let counts: Vec<String> = varies.iter().map(|v| v.values.len().to_string()).collect();
-        ConfigError::Invalid(format!(
+        ConfigError::Argument(format!(
             "--vary: {} combinations ({} values); at most {max} runs: use a sweep (`dualarm sweep --grid`) for larger grids",
             counts.join(" x "),
             varies.iter().map(|v| v.key.as_str()).collect::<Vec<_>>().join(", ")
@@ -148,7 +148,7 @@ pub struct Random {
 impl Random {
     /// Parses `KEY=uniform(A,B)` with finite A < B.
     pub fn parse(arg: &str) -> Result<Self, ConfigError> {
-        let bad = |m: &str| ConfigError::Invalid(format!("--random {arg}: {m}"));
+        let bad = |m: &str| ConfigError::Argument(format!("--random {arg}: {m}"));
         let (key, dist) = arg.split_once('=').ok_or_else(|| bad("expected KEY=uniform(A,B)"))?;
         let key = key.trim();
         crate::scenario::check_key(key, &format!("--random {arg}"))?;
@@ -176,7 +176,7 @@ pub struct Shard {
 impl Shard {
     /// Parses `K/N` with 1 ≤ K ≤ N.
     pub fn parse(arg: &str) -> Result<Self, ConfigError> {
-        let bad = || ConfigError::Invalid(format!("--shard {arg}: expected K/N with 1 <= K <= N, e.g. 2/8"));
+        let bad = || ConfigError::Argument(format!("--shard {arg}: expected K/N with 1 <= K <= N, e.g. 2/8"));
         let (k, n) = arg.split_once('/').ok_or_else(bad)?;
         let (k, n): (u64, u64) = (k.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
         if k == 0 || k > n {
@@ -225,7 +225,7 @@ impl Plan {
             _ => {
                 let counts: Vec<String> = grid.iter().map(|v| v.values.len().to_string()).collect();
                 let grid_size = if counts.is_empty() { "1".to_string() } else { counts.join(" x ") };
-                Err(ConfigError::Invalid(format!(
+                Err(ConfigError::Argument(format!(
                     "--samples {samples} x {grid_size} grid combinations is more than {MAX_RUNS} runs, the most one sweep holds; split the study into several sweeps"
                 )))
             }

@@ -12,6 +12,7 @@
 //!   goes, `summary.json`, `scenario.toml`), from the CLI or from user code.
 //! - [`staged`], [`folder`]: folders that never mix two runs (built aside,
 //!   renamed into place), locks, names.
+//! - [`read`]: files read back from folders, each a regular file of bounded size.
 //! - [`figures`]: the figures of a run in one table (summary.json, both CSV
 //!   tables, the command line's table, Python).
 //! - [`grid`]: the varied keys, random draws and shards of a comparison or a
@@ -40,6 +41,7 @@ pub mod folder;
 pub mod grid;
 pub mod keys;
 pub mod path;
+pub mod read;
 pub mod reference;
 pub mod run_folder;
 pub mod scenario;

@@ -46,8 +46,14 @@ impl Staged {
     /// unless `replace`; partial folders of `target` left by killed processes are removed.
     pub fn create(target: &Path, replace: bool) -> Result<Self, OutputError> {
         let name = target.file_name().and_then(|n| n.to_str()).ok_or_else(|| other(target, "expected a folder name (UTF-8) at the end of the path".into()))?;
+        if let Some(file) = target.ancestors().skip(1).find(|a| !a.as_os_str().is_empty() && a.exists() && !a.is_dir()) {
+            return Err(other(target, format!("lies under {}, which is a file, not a folder", file.display())));
+        }
         if target.exists() && !target.is_dir() {
             return Err(other(target, "exists and is not a folder".into()));
+        }
+        if replace && in_use(target) {
+            refuse_working_folder(target)?;
         }
         if in_use(target) && !replace {
             return Err(other(
@@ -60,7 +66,7 @@ impl Staged {
             _ => PathBuf::from("."),
         };
         ensure_dir(&parent)?;
-        remove_stale_partials(&parent, name);
+        remove_stale_partials(&parent);
         let partial = parent.join(format!(".{name}.partial-{}", std::process::id()));
         if partial.exists() {
             std::fs::remove_dir_all(&partial).map_err(|source| OutputError { path: partial.clone(), source })?;
@@ -105,17 +111,34 @@ impl Drop for Staged {
     }
 }
 
-/// Removes `.NAME.partial-PID` folders in `parent` whose process is gone.
-fn remove_stale_partials(parent: &Path, name: &str) {
-    let prefix = format!(".{name}.partial-");
+/// The process id of a partial folder's name, `.NAME.partial-PID`.
+fn partial_pid(file: &str) -> Option<u32> {
+    let rest = file.strip_prefix('.')?;
+    let (_, pid) = rest.rsplit_once(".partial-")?;
+    pid.parse().ok()
+}
+
+/// Removes the `.NAME.partial-PID` folders in `parent`, whatever their NAME,
+/// whose process is gone (a run or comparison killed while it was built).
+fn remove_stale_partials(parent: &Path) {
     let Ok(entries) = std::fs::read_dir(parent) else { return };
     for e in entries.flatten() {
         let file = e.file_name();
-        let Some(pid) = file.to_str().and_then(|f| f.strip_prefix(&prefix)).and_then(|p| p.parse::<u32>().ok()) else { continue };
-        if pid != std::process::id() && !pid_alive(pid) {
+        let Some(pid) = file.to_str().and_then(partial_pid) else { continue };
+        if pid != std::process::id() && !pid_alive(pid) && e.file_type().is_ok_and(|t| t.is_dir()) {
             let _ = std::fs::remove_dir_all(e.path());
         }
     }
+}
+
+/// Refuses to replace the working folder or a folder above it: replacing it
+/// would pull the ground from under the command and whatever else runs there.
+fn refuse_working_folder(target: &Path) -> Result<(), OutputError> {
+    let (Ok(t), Ok(cwd)) = (std::fs::canonicalize(target), std::env::current_dir().and_then(std::fs::canonicalize)) else { return Ok(()) };
+    if cwd.starts_with(&t) {
+        return Err(other(target, format!("is the working folder or holds it ({}): a run never replaces it; choose another folder", cwd.display())));
+    }
+    Ok(())
 }
 
 /// Swaps two folders in one step (Linux), or, elsewhere, moves the old one
@@ -143,46 +166,88 @@ fn exchange(a: &Path, b: &Path) -> std::io::Result<()> {
     std::fs::rename(&aside, a)
 }
 
-/// A lock on a folder (`DIR/.lock`, holding the owner's process id) so that
-/// two processes never work in one folder at once; released when dropped.
+/// A lock on a folder (`DIR/.lock`) so that two processes never work in one
+/// folder at once: an exclusive `flock` on the file, held for the lock's
+/// life, which the kernel releases when the process ends however it ends, so
+/// a lock is never stale and a live process that merely reuses an old lock's
+/// pid is no owner. The file holds the owner's process id, for messages; it
+/// is removed when the lock is dropped.
 #[derive(Debug)]
 pub struct Lock {
     path: PathBuf,
+    #[allow(dead_code)] // holds the flock for the lock's life
+    file: std::fs::File,
 }
 
 impl Lock {
-    /// Takes the lock on `dir` (a folder that exists); a lock whose process is gone is taken over.
+    /// Takes the lock on `dir` (a folder that exists); refused, naming the
+    /// owner's process id, while another process holds it.
     pub fn acquire(dir: &Path) -> Result<Self, OutputError> {
-        use std::io::Write;
+        use std::io::{Seek, Write};
         let path = dir.join(".lock");
-        for _ in 0..2 {
-            match std::fs::OpenOptions::new().write(true).create_new(true).open(&path) {
-                Ok(mut f) => {
-                    writeln!(f, "{}", std::process::id()).map_err(|source| OutputError { path: path.clone(), source })?;
-                    return Ok(Self { path });
-                }
-                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
-                    let owner = std::fs::read_to_string(&path).ok().and_then(|t| t.trim().parse::<u32>().ok());
-                    match owner {
-                        Some(pid) if pid_alive(pid) => {
-                            return Err(other(dir, format!("is in use by process {pid} (its lock {} is held); wait for it to end", path.display())));
-                        }
-                        _ => {
-                            let _ = std::fs::remove_file(&path);
-                        }
-                    }
-                }
-                Err(source) => return Err(OutputError { path, source }),
+        let at = |source| OutputError { path: path.clone(), source };
+        for _ in 0..8 {
+            let mut file = std::fs::OpenOptions::new().read(true).write(true).create(true).truncate(false).open(&path).map_err(at)?;
+            if !try_lock(&file).map_err(at)? {
+                let owner = std::fs::read_to_string(&path).ok().and_then(|t| t.trim().parse::<u32>().ok());
+                let who = owner.map_or_else(|| "another process".to_string(), |pid| format!("process {pid}"));
+                return Err(other(dir, format!("is in use by {who} (it holds the lock {}); wait for it to end", path.display())));
             }
+            // the file locked must still be the one at `path` (a holder may have just removed it)
+            if !same_file(&file, &path) {
+                continue;
+            }
+            file.set_len(0).map_err(at)?;
+            file.rewind().map_err(at)?;
+            writeln!(file, "{}", std::process::id()).map_err(at)?;
+            return Ok(Self { path, file });
         }
-        Err(other(dir, format!("cannot take the lock {}", path.display())))
+        Err(other(dir, format!("cannot take the lock {}: it keeps being replaced", path.display())))
     }
 }
 
 impl Drop for Lock {
     fn drop(&mut self) {
+        // removed while still held, so no other process can lock this file and find it gone
         let _ = std::fs::remove_file(&self.path);
     }
+}
+
+/// `flock(LOCK_EX | LOCK_NB)`: true when taken, false when another process holds it.
+#[cfg(unix)]
+fn try_lock(file: &std::fs::File) -> std::io::Result<bool> {
+    use std::os::fd::AsRawFd;
+    // SAFETY: flock on a file descriptor this File owns, for the File's life.
+    let r = unsafe { libc::flock(file.as_raw_fd(), libc::LOCK_EX | libc::LOCK_NB) };
+    if r == 0 {
+        return Ok(true);
+    }
+    let e = std::io::Error::last_os_error();
+    if e.raw_os_error() == Some(libc::EWOULDBLOCK) {
+        Ok(false)
+    } else {
+        Err(e)
+    }
+}
+
+#[cfg(not(unix))]
+fn try_lock(_file: &std::fs::File) -> std::io::Result<bool> {
+    Ok(true)
+}
+
+/// Whether the open `file` is the file now at `path` (same device and inode).
+#[cfg(unix)]
+fn same_file(file: &std::fs::File, path: &Path) -> bool {
+    use std::os::unix::fs::MetadataExt;
+    match (file.metadata(), std::fs::metadata(path)) {
+        (Ok(a), Ok(b)) => a.dev() == b.dev() && a.ino() == b.ino(),
+        _ => false,
+    }
+}
+
+#[cfg(not(unix))]
+fn same_file(_file: &std::fs::File, path: &Path) -> bool {
+    path.exists()
 }
 
 #[cfg(test)]
@@ -230,10 +295,12 @@ mod tests {
     fn a_lock_is_exclusive_while_its_process_lives() {
         let root = scratch("lock");
         let lock = Lock::acquire(&root).unwrap();
+        assert_eq!(std::fs::read_to_string(root.join(".lock")).unwrap(), format!("{}\n", std::process::id()), "the owner's pid, written under the lock");
         assert!(Lock::acquire(&root).unwrap_err().to_string().contains(&std::process::id().to_string()));
         drop(lock);
-        // a lock left by a process that is gone is taken over
-        std::fs::write(root.join(".lock"), "4294967294\n").unwrap();
+        assert!(!root.join(".lock").exists());
+        // a lock file left by a process that is gone (or naming a live one that holds no lock) is taken
+        std::fs::write(root.join(".lock"), "1\n").unwrap();
         let _again = Lock::acquire(&root).unwrap();
     }
 }

@@ -12,7 +12,7 @@
 
 use std::collections::BTreeMap;
 use std::fs::{File, OpenOptions};
-use std::io::{Read, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
@@ -59,10 +59,10 @@ fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> OutputError + '_ {
 /// Reads `dir/sweep.json` (None when absent).
 pub fn read_manifest(dir: &Path) -> Result<Option<Manifest>, String> {
     let path = dir.join(MANIFEST);
-    match std::fs::read_to_string(&path) {
-        Ok(text) => serde_json::from_str(&text).map(Some).map_err(|e| format!("{} is not a sweep manifest: {e}", path.display())),
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
-        Err(e) => Err(format!("cannot read {}: {e}", path.display())),
+    match crate::read::read_text_if_present(&path, crate::read::MAX_JSON_BYTES) {
+        Ok(Some(text)) => serde_json::from_str(&text).map(Some).map_err(|e| format!("{} is not a sweep manifest: {e}", path.display())),
+        Ok(None) => Ok(None),
+        Err(e) => Err(e.to_string()),
     }
 }
 
@@ -92,14 +92,11 @@ pub fn read_journal(dir: &Path) -> Result<BTreeMap<usize, String>, OutputError> 
 
 fn read_journal_with(dir: &Path, repair: bool) -> Result<BTreeMap<usize, String>, OutputError> {
     let path = dir.join(JOURNAL);
-    let mut text = String::new();
-    match File::open(&path) {
-        Ok(mut f) => {
-            f.read_to_string(&mut text).map_err(io_err(&path))?;
-        }
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(BTreeMap::new()),
-        Err(e) => return Err(OutputError { path, source: e }),
-    }
+    let text = match crate::read::read_text_if_present(&path, crate::read::MAX_RESULTS_BYTES) {
+        Ok(Some(t)) => t,
+        Ok(None) => return Ok(BTreeMap::new()),
+        Err(e) => return Err(OutputError { path, source: std::io::Error::other(e.message) }),
+    };
     let complete = text.rfind('\n').map_or(0, |i| i + 1);
     if repair && complete < text.len() {
         let f = OpenOptions::new().write(true).open(&path).map_err(io_err(&path))?;

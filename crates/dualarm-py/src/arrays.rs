@@ -40,10 +40,15 @@ pub fn array<'py>(py: Python<'py>, v: &[f64]) -> Bound<'py, PyArray1<f64>> {
 }
 
 /// Writes `v` into the float64 array `out` (of `v.len()` values), or a new array when None.
-pub fn write_out<'py>(py: Python<'py>, v: &[f64], out: Option<Bound<'py, PyArray1<f64>>>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+pub fn write_out<'py>(py: Python<'py>, v: &[f64], out: Option<Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyArray1<f64>>> {
     match out {
         None => Ok(array(py, v)),
-        Some(a) => {
+        Some(any) => {
+            let a = any.cast_into::<PyArray1<f64>>().map_err(|e| {
+                let got = e.into_inner();
+                let dtype = got.getattr("dtype").map(|d| d.to_string()).unwrap_or_else(|_| got.get_type().to_string());
+                pyo3::exceptions::PyValueError::new_err(format!("out: expected a 1-D float64 numpy array of {} values (got {dtype})", v.len()))
+            })?;
             {
                 let mut w = a.try_readwrite().map_err(|e| pyo3::exceptions::PyValueError::new_err(format!("out: {e}")))?;
                 let s = w.as_slice_mut().map_err(|_| pyo3::exceptions::PyValueError::new_err("out: expected a contiguous float64 array"))?;

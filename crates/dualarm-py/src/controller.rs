@@ -92,8 +92,11 @@ impl PyController {
         qdot: &Bound<'py, PyAny>,
         z: &Bound<'py, PyAny>,
         zdot: &Bound<'py, PyAny>,
-        out: Option<Bound<'py, PyArray1<f64>>>,
+        out: Option<Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        if !t.is_finite() {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!("t = {t}: expected a finite time in s")));
+        }
         let q = fixed::<6>(q, "q")?;
         let q_dot = fixed::<6>(qdot, "qdot")?;
         let z = fixed::<3>(z, "z")?;
@@ -124,7 +127,7 @@ impl PyController {
 
     #[setter]
     fn set_state(&mut self, state: Vec<f64>) -> PyResult<()> {
-        self.inner.set_state(&state).map_err(crate::errors::scenario_error)
+        self.inner.set_state(&state).map_err(crate::errors::value_error)
     }
 
     /// Ŵ as a (nodes, 6) array (a copy; empty without the network). Assign to set it.
@@ -140,7 +143,7 @@ impl PyController {
             Ok(r) => r.extract()?,
             Err(_) => w_hat.extract()?,
         };
-        self.inner.set_w_hat(&flat).map_err(crate::errors::scenario_error)
+        self.inner.set_w_hat(&flat).map_err(crate::errors::value_error)
     }
 
     /// σ̂₀ = (M̂, Ĵ) (a copy), or None for a controller without the object model. Assign to set it.
@@ -152,7 +155,7 @@ impl PyController {
     #[setter]
     fn set_sigma0_hat(&mut self, s: &Bound<'_, PyAny>) -> PyResult<()> {
         let v = fixed::<2>(s, "sigma0_hat")?;
-        self.inner.set_sigma0_hat(nalgebra::Vector2::new(v[0], v[1])).map_err(crate::errors::scenario_error)
+        self.inner.set_sigma0_hat(nalgebra::Vector2::new(v[0], v[1])).map_err(crate::errors::value_error)
     }
 
     /// ‖Ŵ‖ (Frobenius), 0 without the network.

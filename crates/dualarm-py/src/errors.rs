@@ -41,3 +41,8 @@ pub fn study_error(e: dualarm_study::StudyError) -> PyErr {
         dualarm_study::StudyError::Report(e) => pyo3::exceptions::PyOSError::new_err(e.to_string()),
     }
 }
+
+/// A ValueError with `message` (a value the user gave, named with what was expected).
+pub fn value_error(message: impl ToString) -> PyErr {
+    pyo3::exceptions::PyValueError::new_err(message.to_string())
+}

@@ -136,6 +136,9 @@ impl PyRun {
             data.push((idx, values));
         }
         let n = len.unwrap_or(0);
+        if n == 0 {
+            return Err(scenario_error("columns: expected at least one row (a dict of equal-length sequences, e.g. {\"t\": [0.0, 0.001], \"x\": [...]})"));
+        }
         let held = dualarm::record::column("held").unwrap_or(0);
         let mut samples = vec![Sample([f64::NAN; COLUMNS.len()]); n];
         for s in samples.iter_mut() {
@@ -167,6 +170,29 @@ impl PyRun {
 #[pyfunction]
 pub fn run(py: Python<'_>, scenario: &PyScenario) -> PyResult<PyRun> {
     let ex = prepare(&scenario.inner)?;
-    let run = py.detach(move || dualarm_study::run::run_recorded(ex));
+    // Ctrl-C: the signal is seen at most INTERRUPT_CHECK after it arrives; the run
+    // then stops and KeyboardInterrupt is raised
+    let mut signal: Option<PyErr> = None;
+    let mut last = std::time::Instant::now();
+    let mut stop = || {
+        if last.elapsed() < INTERRUPT_CHECK {
+            return false;
+        }
+        last = std::time::Instant::now();
+        match Python::attach(|py| py.check_signals()) {
+            Ok(()) => false,
+            Err(e) => {
+                signal = Some(e);
+                true
+            }
+        }
+    };
+    let run = py.detach(|| dualarm_study::run::run_recorded_until(ex, &mut stop));
+    if let Some(e) = signal {
+        return Err(e);
+    }
     Ok(PyRun { run, controller: None })
 }
+
+/// How often a run in Python looks for a signal (Ctrl-C).
+const INTERRUPT_CHECK: std::time::Duration = std::time::Duration::from_millis(50);

@@ -23,6 +23,18 @@ pub struct PyScenario {
 /// A Python value as the TOML value `--set` would read: bool, int, float,
 /// str, sequences (list, tuple, numpy arrays) and dicts.
 fn toml_value(v: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
+    toml_value_at(v, 0)
+}
+
+/// The deepest a value may nest (a scenario nests 4 deep: `arms.left.links[1].mass`).
+const MAX_DEPTH: usize = 32;
+
+fn toml_value_at(v: &Bound<'_, PyAny>, depth: usize) -> PyResult<toml::Value> {
+    if depth > MAX_DEPTH {
+        return Err(scenario_error(format!(
+            "a scenario value nested more than {MAX_DEPTH} deep (dicts and lists inside each other); a scenario nests at most 4 deep"
+        )));
+    }
     if v.is_instance_of::<PyBool>() {
         return Ok(toml::Value::Boolean(v.extract()?));
     }
@@ -38,17 +50,17 @@ fn toml_value(v: &Bound<'_, PyAny>) -> PyResult<toml::Value> {
     if let Ok(d) = v.cast::<PyDict>() {
         let mut t = toml::Table::new();
         for (k, val) in d.iter() {
-            t.insert(k.extract::<String>()?, toml_value(&val)?);
+            t.insert(k.extract::<String>()?, toml_value_at(&val, depth + 1)?);
         }
         return Ok(toml::Value::Table(t));
     }
     if v.is_instance_of::<PyList>() || v.is_instance_of::<PyTuple>() {
         let items: Vec<Bound<'_, PyAny>> = v.extract()?;
-        return Ok(toml::Value::Array(items.iter().map(toml_value).collect::<PyResult<_>>()?));
+        return Ok(toml::Value::Array(items.iter().map(|i| toml_value_at(i, depth + 1)).collect::<PyResult<_>>()?));
     }
     if v.hasattr("tolist")? {
         // numpy arrays and scalars
-        return toml_value(&v.call_method0("tolist")?);
+        return toml_value_at(&v.call_method0("tolist")?, depth + 1);
     }
     Err(scenario_error(format!("a scenario value must be a bool, number, string, sequence or dict, not {}", v.get_type().name()?)))
 }

@@ -134,6 +134,12 @@ impl PySim {
         if let Some(e) = &self.error {
             return Err(simulation_error(format!("the simulation has failed ({e}); call reset()")));
         }
+        if self.k >= self.planned {
+            return Err(simulation_error(format!(
+                "the simulation is done: {} periods simulate sim.duration = {} s; result() holds the run, reset() starts again",
+                self.planned, self.scenario.sim.duration
+            )));
+        }
         let tau = Vector6::from(fixed::<6>(tau, "tau")?);
         let t = self.t();
         let kin = match GraspKinematics::measured(self.stepper.plant(), t, &self.x) {

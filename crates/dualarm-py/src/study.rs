@@ -62,30 +62,45 @@ fn strings(v: Option<&Bound<'_, PyAny>>, what: &str) -> PyResult<Vec<String>> {
 struct Progress {
     call: Option<Py<PyAny>>,
     bar: Option<Py<PyAny>>,
+    error: std::sync::Mutex<Option<PyErr>>,
 }
 
 impl Progress {
     fn new(py: Python<'_>, progress: Option<&Bound<'_, PyAny>>, total: usize, done: usize) -> PyResult<Self> {
         match progress {
-            Some(p) if p.is_callable() => Ok(Self { call: Some(p.clone().unbind()), bar: None }),
-            Some(p) if p.is_truthy()? || p.is_none() => Ok(Self { call: None, bar: tqdm(py, total, done) }),
-            None => Ok(Self { call: None, bar: tqdm(py, total, done) }),
-            Some(_) => Ok(Self { call: None, bar: None }),
+            Some(p) if p.is_callable() => Ok(Self { call: Some(p.clone().unbind()), bar: None, error: Default::default() }),
+            Some(p) if p.is_truthy()? || p.is_none() => Ok(Self { call: None, bar: tqdm(py, total, done), error: Default::default() }),
+            None => Ok(Self { call: None, bar: tqdm(py, total, done), error: Default::default() }),
+            Some(_) => Ok(Self { call: None, bar: None, error: Default::default() }),
         }
     }
 
-    fn tick(&self, done: usize, total: usize) {
-        if self.call.is_none() && self.bar.is_none() {
-            return;
-        }
+    /// Reports one more finished run; false (stop the sweep) on Ctrl-C or when
+    /// the callback raised: the error is kept for [`Progress::error`].
+    fn tick(&self, done: usize, total: usize) -> bool {
         Python::attach(|py| {
-            if let Some(c) = &self.call {
-                let _ = c.call1(py, (done, total));
+            let mut result = py.check_signals();
+            if result.is_ok() {
+                if let Some(c) = &self.call {
+                    result = c.call1(py, (done, total)).map(drop);
+                }
             }
             if let Some(b) = &self.bar {
                 let _ = b.call_method1(py, "update", (1,));
             }
-        });
+            match result {
+                Ok(()) => true,
+                Err(e) => {
+                    *self.error.lock().unwrap_or_else(|p| p.into_inner()) = Some(e);
+                    false
+                }
+            }
+        })
+    }
+
+    /// The error that stopped the sweep (Ctrl-C's KeyboardInterrupt, the callback's exception).
+    fn error(&self) -> Option<PyErr> {
+        self.error.lock().unwrap_or_else(|p| p.into_inner()).take()
     }
 
     fn close(&self, py: Python<'_>) {
@@ -197,6 +212,9 @@ pub fn sweep<'py>(
     let bar = Progress::new(py, progress, open.total, open.already_done)?;
     let result = py.detach(|| open.run(plots, &|done, total| bar.tick(done, total)));
     bar.close(py);
+    if let Some(e) = bar.error() {
+        return Err(e);
+    }
     let s = result.map_err(study_error)?;
     let d = PyDict::new(py);
     d.set_item("dir", py_path(py, &s.dir)?)?;

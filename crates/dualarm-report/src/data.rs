@@ -42,13 +42,13 @@ impl RunData {
             return Err(ReportError::format(&csv_path, "no rows after the header: the run recorded no step"));
         }
         let summary_path = dir.join(SUMMARY_FILE);
-        let summary = match std::fs::read_to_string(&summary_path) {
-            Ok(text) => serde_json::from_str(&text).map_err(|e| ReportError::format(&summary_path, format!("not JSON: {e}")))?,
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => serde_json::Value::Null,
-            Err(e) => return Err(ReportError::io(&summary_path, e)),
+        let summary = match dualarm_io::read::read_text_if_present(&summary_path, dualarm_io::read::MAX_JSON_BYTES) {
+            Ok(Some(text)) => serde_json::from_str(&text).map_err(|e| ReportError::format(&summary_path, format!("not JSON: {e}")))?,
+            Ok(None) => serde_json::Value::Null,
+            Err(e) => return Err(ReportError::format(&e.path, e.message)),
         };
         let scenario_path = dir.join(SCENARIO_FILE);
-        let text = std::fs::read_to_string(&scenario_path).map_err(|e| ReportError::io(&scenario_path, e))?;
+        let text = dualarm_io::read::read_text(&scenario_path, dualarm_io::scenario::MAX_FILE_BYTES).map_err(|e| ReportError::format(&e.path, e.message))?;
         let scenario: Scenario = toml::from_str(&text).map_err(|e| ReportError::format(&scenario_path, format!("not a scenario: {e}")))?;
         if scenario.arms.left.links.is_empty() || scenario.arms.right.links.is_empty() {
             return Err(ReportError::format(&scenario_path, "arms.left.links and arms.right.links must each hold at least one link"));
@@ -113,7 +113,8 @@ type Columns = HashMap<String, Vec<f64>>;
 
 /// Reads a CSV of numbers with a header: each column by name.
 fn read_columns(path: &Path) -> Result<Columns, ReportError> {
-    let mut reader = csv::ReaderBuilder::new().has_headers(true).from_path(path).map_err(|e| csv_error(path, e))?;
+    let file = dualarm_io::read::open_regular(path, dualarm_io::read::MAX_TIMESERIES_BYTES).map_err(|e| ReportError::format(&e.path, e.message))?;
+    let mut reader = csv::ReaderBuilder::new().has_headers(true).from_reader(file);
     let names: Vec<String> = reader.headers().map_err(|e| csv_error(path, e))?.iter().map(|s| s.trim().to_string()).collect();
     let mut seen = HashMap::new();
     for (k, n) in names.iter().enumerate() {

@@ -65,7 +65,7 @@ pub fn prepare_compare(source: &ScenarioSource, varies: &[String]) -> Result<Pre
     for combo in combos {
         let sets: Vec<String> = combo.iter().map(|(k, v)| format!("{k}={v}")).collect();
         let label = sets.join(", ");
-        let within = |e: ConfigError| ConfigError::Invalid(format!("combination {label}: {e}"));
+        let within = |e: ConfigError| ConfigError::Argument(format!("combination {label}: {e}"));
         let scenario = source.resolve(&sets).map_err(within)?;
         let experiment = crate::prepare(&scenario).map_err(within)?.experiment;
         let mut folder = folder_name(&combo);
@@ -104,6 +104,11 @@ pub struct CompareOutcome {
 /// plots' window) when `report` is given. The folder is put in place when
 /// every run, `comparison.csv` and the report are written.
 pub fn run_compare(prepared: PreparedCompare, target: &Path, replace: bool, report: Option<Option<Window>>) -> Result<CompareOutcome, StudyError> {
+    if replace && dualarm_io::staged::in_use(target) {
+        // --force replaces a comparison folder dualarm wrote, nothing else
+        dualarm_io::compare_folder::replaceable_compare(target)
+            .map_err(|why| StudyError::invalid(format!("--force {}: {why}; --force replaces only a comparison folder dualarm wrote", target.display())))?;
+    }
     let staged = dualarm_io::staged::Staged::create(target, replace)?;
     let dir = staged.path().to_path_buf();
     let keys: Vec<String> = prepared.varies.iter().map(|v| v.key.clone()).collect();

@@ -22,6 +22,6 @@ pub enum StudyError {
 impl StudyError {
     /// A configuration error with `message`.
     pub fn invalid(message: impl Into<String>) -> Self {
-        StudyError::Config(ConfigError::Invalid(message.into()))
+        StudyError::Config(ConfigError::Argument(message.into()))
     }
 }

@@ -136,10 +136,33 @@ impl RecordedRun {
 }
 
 /// Runs `ex` to its end (or its numerical failure), every sample in memory.
-pub fn run_recorded(mut ex: Experiment) -> RecordedRun {
-    let mut rec = Recorder::with_capacity(ex.steps + 1);
+pub fn run_recorded(ex: Experiment) -> RecordedRun {
+    run_recorded_until(ex, &mut || false)
+}
+
+/// A recorder that asks `stop` after each step whether to end the run there.
+struct Until<'a> {
+    rec: Recorder,
+    stop: &'a mut dyn FnMut() -> bool,
+}
+
+impl dualarm::sim::Observer<dualarm::experiment::Loop> for Until<'_> {
+    fn observe(&mut self, t: f64, x: &[f64], system: &dualarm::experiment::Loop) {
+        self.rec.observe(t, x, system);
+    }
+    fn stop(&mut self) -> bool {
+        (self.stop)()
+    }
+}
+
+/// [`run_recorded`], asking `stop` after each step whether to end the run
+/// there (a front end's Ctrl-C): it then ends `failed`, its error
+/// `interrupted`, with the samples so far.
+pub fn run_recorded_until(mut ex: Experiment, stop: &mut dyn FnMut() -> bool) -> RecordedRun {
+    let mut until = Until { rec: Recorder::with_capacity(ex.steps + 1), stop };
     let start = Instant::now();
-    let result = ex.run(&mut rec);
+    let result = ex.run(&mut until);
+    let rec = until.rec;
     let wall_time_s = start.elapsed().as_secs_f64();
     RecordedRun {
         scenario: ex.scenario.clone(),

@@ -20,6 +20,9 @@ use rayon::prelude::*;
 use crate::source::ScenarioSource;
 use crate::StudyError;
 
+/// The reason of a sweep stopped by its progress callback (the error's message).
+pub const INTERRUPTED: &str = "interrupted: the finished runs are in the journal; run the sweep again to continue";
+
 /// What a sweep runs, as its arguments give it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepSpec {
@@ -126,6 +129,7 @@ pub fn open_sweep(prepared: PreparedSweep, dir: &Path, jobs: Option<usize>) -> R
         return Err(StudyError::invalid("--jobs 0: expected at least 1 worker thread"));
     }
     dualarm_io::folder::ensure_dir(dir)?;
+    refuse_foreign_folder(dir)?;
     // one sweep at a time in a folder: a second one started into it is refused
     let lock = Lock::acquire(dir)?;
     match sweep_folder::read_manifest(dir).map_err(StudyError::invalid)? {
@@ -166,9 +170,10 @@ pub struct SweepOutcome {
 
 impl OpenSweep {
     /// Runs every run left, each finished run's row journalled as it ends
-    /// (`progress(done, total)` after each), then writes `results.csv` and,
-    /// when `report`, the figures and report.html.
-    pub fn run(self, report: bool, progress: &(dyn Fn(usize, usize) + Sync)) -> Result<SweepOutcome, StudyError> {
+    /// (`progress(done, total)` after each: false stops the sweep there, its
+    /// finished rows kept in the journal, resumable), then writes
+    /// `results.csv` and, when `report`, the figures and report.html.
+    pub fn run(self, report: bool, progress: &(dyn Fn(usize, usize) -> bool + Sync)) -> Result<SweepOutcome, StudyError> {
         let p = &self.prepared;
         let shard = p.shard;
         let owned = |i: &usize| shard.is_none_or(|s| s.owns(*i));
@@ -184,7 +189,9 @@ impl OpenSweep {
                 let r = journal.lock().unwrap_or_else(|e| e.into_inner()).append(&row);
                 let mut n = count.lock().unwrap_or_else(|e| e.into_inner());
                 *n += 1;
-                progress(*n, self.total);
+                if !progress(*n, self.total) {
+                    return Err(dualarm_io::folder::OutputError { path: self.dir.clone(), source: std::io::Error::other(INTERRUPTED) });
+                }
                 r
             })
         });
@@ -220,6 +227,19 @@ pub fn run_row(source: &ScenarioSource, index: usize, settings: &[(String, Strin
             sweep_folder::results_row(index, &values, status, &fields, &reason)
         }
     }
+}
+
+/// A sweep writes only into an empty folder or its own sweep's (one holding
+/// `sweep.json`): never over files it did not write.
+fn refuse_foreign_folder(dir: &Path) -> Result<(), StudyError> {
+    if dualarm_io::staged::in_use(dir) && !dir.join(sweep_folder::MANIFEST).is_file() {
+        return Err(StudyError::invalid(format!(
+            "{} holds files but no {}: it is not a sweep folder, and a sweep never writes over files it did not write; choose an empty or new folder",
+            dir.display(),
+            sweep_folder::MANIFEST
+        )));
+    }
+    Ok(())
 }
 
 /// How many of `runs` run indices `shard` owns (all without a shard).
@@ -320,6 +340,17 @@ pub fn merge(dirs: &[PathBuf], out: &Path, report: bool) -> Result<MergeOutcome,
     }
     refuse_input_as_output(dirs, out)?;
     dualarm_io::folder::ensure_dir(out)?;
+    refuse_foreign_folder(out)?;
+    if let Some(there) = sweep_folder::read_manifest(out).map_err(invalid)? {
+        if there != m {
+            return Err(invalid(format!(
+                "--out {} holds another sweep ({}); merge into a new folder",
+                out.display(),
+                sweep_folder::manifest_difference(&there, &m)
+            )));
+        }
+    }
+    let _lock = Lock::acquire(out)?;
     sweep_folder::write_manifest(out, &m)?;
     let keys = keys_of(&m)?;
     let results = sweep_folder::write_results(out, &sweep_folder::results_header(&keys), &rows)?;

@@ -131,7 +131,7 @@ fn sweep_figures_keep_legends_off_the_data() {
         shard: None,
     };
     let prepared = dualarm_study::sweep::prepare_sweep(&spec).expect("sweep arguments");
-    dualarm_study::sweep::open_sweep(prepared, &dir, Some(2)).expect("sweep folder").run(false, &|_, _| {}).expect("sweep");
+    dualarm_study::sweep::open_sweep(prepared, &dir, Some(2)).expect("sweep folder").run(false, &|_, _| true).expect("sweep");
     let d = SweepData::load(&dir).unwrap();
     assert!(d.rows.iter().any(|r| r.status == "dropped"), "the friction cell drops the object");
     let mut figs = dualarm_report::sweep::figures::scatters(&d);

@@ -118,6 +118,9 @@ pub enum PoseError {
     /// for another controller or plant).
     #[error("the state has {got} entries, the system {expected}: build the initial state from the system that runs (ClosedLoop::initial_state)")]
     StateLength { expected: usize, got: usize },
+    /// The run was stopped from outside ([`crate::sim::Observer::stop`]: Ctrl-C, a budget).
+    #[error("interrupted")]
+    Interrupted,
 }
 
 /// A run stopped by a numerical failure: when and why.

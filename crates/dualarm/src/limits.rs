@@ -54,7 +54,7 @@ pub const RANGES: &[Range] = &[
     range("trajectory.start[i]", -100.0, 100.0, "m or rad"),
     range("trajectory.end[i]", -100.0, 100.0, "m or rad"),
     range("trajectory.duration", 1e-3, 1e6, "s"),
-    range("model.deviation", -1.0, 1e3, ""),
+    range("model.deviation", -0.99, 1e3, ""),
     range("plant.sigma_min", 1e-9, 10.0, "m"),
     range("plant.friction.stiffness", 1e-3, 1e10, "N/m"),
     range("plant.friction.damping", 0.0, 1e8, "N s/m"),

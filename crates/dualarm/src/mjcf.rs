@@ -12,7 +12,11 @@
 //!   mass r_k along the link and its moment of inertia I_k about z; the two
 //!   out-of-plane moments, which a planar motion never excites, are set to I_k
 //!   too (MuJoCo needs positive moments that satisfy the triangle inequality).
-//!   A motor per joint, `tau1..tau6`, gear 1, unlimited: `ctrl` is τ in N m.
+//!   A motor per joint, `tau1..tau6`, gear 1: `ctrl` is τ in N m; unlimited,
+//!   or clamped to ±L (`ctrlrange`) with `actuators.torque_limit` = L. The
+//!   drives' rate limit and lag act per control period here, which no MuJoCo
+//!   motor does: a scenario with `actuators.rate_limit` or
+//!   `actuators.time_constant` is refused, naming the key.
 //! * The object is one body on the joints `x`, `y` (slides) and `theta` (a
 //!   hinge about its centre): `qpos` holds z = (x, y, θ) directly. Mass M, and
 //!   J about z.
@@ -37,6 +41,7 @@ use std::fmt::Write as _;
 
 use nalgebra::Vector3;
 
+use crate::actuators::Actuators;
 use crate::error::{positive, ParamError};
 use crate::experiment::BuildError;
 use crate::scenario::{PlantKind, Scenario};
@@ -152,6 +157,20 @@ pub fn to_mjcf_with(scenario: &Scenario, options: &MjcfOptions) -> Result<String
     let pads = scenario.plant.kind == PlantKind::Friction;
     if pads {
         scenario.plant.friction.validate("plant.friction")?;
+    }
+    if let Some(a) = &scenario.actuators {
+        // validated as a run validates them (the period does not matter here)
+        Actuators::new(a, 1.0)?;
+        for (given, key) in [(a.rate_limit.is_some(), "actuators.rate_limit"), (a.time_constant.is_some(), "actuators.time_constant")] {
+            if given {
+                return Err(ParamError::new(
+                    key,
+                    "(given)",
+                    "left out of a MuJoCo export: the drives act per control period, no MuJoCo motor does (actuators.torque_limit is exported as ctrlrange)",
+                )
+                .into());
+            }
+        }
     }
     let z0 = path.start() + Vector3::from(scenario.sim.initial_offset);
     let q0 = model.joint_angles(&z0).map_err(BuildError::Start)?;
@@ -278,8 +297,10 @@ pub fn to_mjcf_with(scenario: &Scenario, options: &MjcfOptions) -> Result<String
     }
 
     let _ = writeln!(x, "  <actuator>");
+    let limit = scenario.actuators.and_then(|a| a.torque_limit).map(|l| l.values());
     for n in 1..=6 {
-        let _ = writeln!(x, "    <motor name=\"tau{n}\" joint=\"q{n}\"/>");
+        let range = limit.map_or(String::new(), |l| format!(" ctrllimited=\"true\" ctrlrange=\"{} {}\"", -l[n - 1], l[n - 1]));
+        let _ = writeln!(x, "    <motor name=\"tau{n}\" joint=\"q{n}\"{range}/>");
     }
     let _ = writeln!(x, "  </actuator>");
 

@@ -260,14 +260,14 @@ pub struct Summary {
 }
 
 impl Summary {
-    /// How the run ended, in one word: `"dropped"` when the object left the
+    /// How the run ended, in one word (a run of no sample has not run: `"failed"`): `"dropped"` when the object left the
     /// pads (whether or not the simulation went on to the end: after a drop
     /// the controller lets go and the limp arms may still end the run), else
     /// `"failed"` when the run stopped on a numerical error, else `"ok"`.
     pub fn status(&self, stopped_early: bool) -> &'static str {
         if self.dropped_at.is_some() {
             "dropped"
-        } else if stopped_early {
+        } else if stopped_early || self.steps == 0 {
             "failed"
         } else {
             "ok"
@@ -385,6 +385,18 @@ impl Summary {
     /// The figures after the last [`add`](Summary::add): a friction ratio no
     /// sample had becomes NaN.
     pub fn finish(mut self) -> Self {
+        if self.steps == 0 {
+            // no sample: no figure (NaN, `null` in summary.json), never a 0 that reads as a perfect run
+            let nan = f64::NAN;
+            self.max_abs_error = [nan; 3];
+            self.final_abs_error = [nan; 3];
+            self.min_normal_force = [nan; 2];
+            self.max_abs_torque = nan;
+            self.max_slip = [nan; 2];
+            self.max_gap = [nan; 2];
+            self.max_internal_force_d = nan;
+            self.max_squeeze_violation = nan;
+        }
         self.max_friction_ratio = self.max_friction_ratio.map(|r| if r == f64::NEG_INFINITY { f64::NAN } else { r });
         self.max_cone_ratio = self.max_cone_ratio.map(|r| if r == f64::NEG_INFINITY { f64::NAN } else { r });
         let rms = |(sq, n): (f64, usize)| if n > 0 { (sq / n as f64).sqrt() } else { f64::NAN };

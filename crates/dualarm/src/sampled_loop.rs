@@ -134,6 +134,7 @@ impl<P: Plant + Clone, C: Controller + Clone> SampledLoop<P, C> {
             if adapt {
                 self.controller.advance_states();
             }
+            crate::sim::interrupted(observer, (k + 1) as f64 * period)?;
         }
         Ok(())
     }

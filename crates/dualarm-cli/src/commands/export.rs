@@ -1,8 +1,6 @@
 //! `dualarm export mjcf`: a scenario as a MuJoCo model on stdout
 //! ([`dualarm::mjcf`]; docs/mujoco.md).
 
-use std::io::Write as _;
-
 use clap::{Args, Subcommand};
 
 use crate::args::ScenarioArgs;
@@ -38,8 +36,8 @@ pub fn execute(args: &ExportArgs) -> Result<u8, CliError> {
         ExportFormat::Mjcf(a) => {
             let scenario = a.scenario.load()?;
             let xml = dualarm::mjcf::to_mjcf(&scenario).map_err(|e| ConfigError::Invalid(e.to_string()))?;
-            // a closed stdout (`| head`) is not an error of the export
-            let _ = std::io::stdout().lock().write_all(xml.as_bytes());
+            // a full disk is an error (exit 2); a closed stdout (`| head`) ends quietly (main)
+            crate::output::out!("{xml}")?;
             Ok(0)
         }
     }

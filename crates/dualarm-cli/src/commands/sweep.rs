@@ -113,6 +113,7 @@ pub fn execute(args: &SweepArgs) -> Result<u8, CliError> {
         if let Some(b) = &bar {
             b.inc(1);
         }
+        true
     };
     let result = open.run(!args.no_plots, &tick);
     if let Some(b) = &bar {

@@ -54,10 +54,11 @@ pub struct FileDigest {
     pub fnv1a64: String,
 }
 
-/// The digest of a file on disk, read in blocks.
+/// The digest of a file on disk, read in blocks: a regular file of at most
+/// [`crate::read::MAX_TIMESERIES_BYTES`] (a link to a device is refused, not read forever).
 pub fn of_file(path: &std::path::Path) -> std::io::Result<FileDigest> {
     use std::io::Read;
-    let mut f = std::fs::File::open(path)?;
+    let mut f = crate::read::open_regular(path, crate::read::MAX_TIMESERIES_BYTES).map_err(|e| std::io::Error::other(e.message))?;
     let mut d = Digest::new();
     let mut buf = vec![0u8; 1 << 16];
     loop {

@@ -39,7 +39,7 @@ use dualarm::{Experiment, Scenario, SimError};
 pub use digest::{Digest, FileDigest};
 pub use summary::{document as summary_document, SummaryInput, PAPER_MAX_ABS_ERROR, PAPER_SOURCE};
 pub use timeseries::TimeseriesWriter;
-pub use verify::verify;
+pub use verify::{is_report_file, replaceable_run, verify, REPORT_FILE};
 
 use crate::folder::OutputError;
 use crate::staged::Staged;
@@ -143,6 +143,13 @@ impl RunWriter {
     /// plant (another controller) is written with the experiment it came from.
     pub fn create(target: &Path, ex: &Experiment, replace: bool) -> Result<Self, OutputError> {
         let scenario = &ex.scenario;
+        if replace && crate::staged::in_use(target) {
+            // --force replaces a run folder dualarm wrote, nothing else
+            replaceable_run(target).map_err(|why| OutputError {
+                path: target.to_path_buf(),
+                source: std::io::Error::other(format!("{why}; --force replaces only a run folder dualarm wrote")),
+            })?;
+        }
         let staged = Staged::create(target, replace)?;
         let text = crate::reference::to_toml(scenario);
         crate::folder::write_atomic(staged.path(), SCENARIO_FILE, |w| w.write_all(text.as_bytes()))?;

@@ -70,7 +70,17 @@ impl Expected {
 /// What the reference holds at `path` (an index past the reference's length
 /// is read as its first element), in words.
 fn expected(path: &KeyPath, reference: &Value) -> Option<Expected> {
-    let at = lookup_any_index(path, reference)?;
+    let pattern = path.pattern();
+    let Some(at) = lookup_any_index(path, reference) else {
+        // a key the reference leaves out: a table of optional keys, or an optional key
+        if crate::keys::is_optional_table(&pattern) {
+            return Some(table_words(path, reference));
+        }
+        if crate::keys::is_optional(&pattern) {
+            return names_of(path, reference).map(Expected::Names);
+        }
+        return None;
+    };
     Some(match at {
         Value::String(_) => match names_of(path, reference) {
             Some(names) => Expected::Names(names),
@@ -84,11 +94,28 @@ fn expected(path: &KeyPath, reference: &Value) -> Option<Expected> {
             Expected::Words(format!("an array of tables (`[[{path}]]` sections, {} in the reference)", a.len()))
         }
         Value::Array(a) => Expected::Words(format!("an array of {} numbers, e.g. {}", a.len(), Value::Array(a.clone()))),
-        Value::Table(t) => {
-            let keys: Vec<String> = t.keys().map(|k| format!("{path}.{k}")).collect();
-            Expected::Words(format!("a table, not a single value; set one of its keys: {}", keys.join(", ")))
-        }
+        Value::Table(_) => table_words(path, reference),
     })
+}
+
+/// "a table ...; set one of its keys: ..." with every key the table may hold:
+/// the reference's and the optional ones (the key registry's).
+fn table_words(path: &KeyPath, reference: &Value) -> Expected {
+    let pattern = path.pattern();
+    let mut keys: Vec<String> = match lookup_any_index(path, reference) {
+        Some(Value::Table(t)) => t.keys().map(|k| format!("{path}.{k}")).collect(),
+        _ => Vec::new(),
+    };
+    for row in crate::keys::KEYS {
+        if let Some(rest) = row.path.strip_prefix(&format!("{pattern}.")) {
+            let child = rest.split(['.', '[']).next().unwrap_or(rest);
+            let key = format!("{path}.{child}");
+            if !keys.contains(&key) {
+                keys.push(key);
+            }
+        }
+    }
+    Expected::Words(format!("a table, not a single value; set one of its keys: {}", keys.join(", ")))
 }
 
 fn lookup_any_index<'a>(path: &KeyPath, reference: &'a Value) -> Option<&'a Value> {
@@ -108,6 +135,7 @@ fn lookup_any_index<'a>(path: &KeyPath, reference: &'a Value) -> Option<&'a Valu
 fn names_of(path: &KeyPath, reference: &Value) -> Option<String> {
     let mut trial = reference.clone();
     let probe = "\u{1}";
+    path.create_tables(&mut trial);
     path.insert(&mut trial, Value::String(probe.into())).ok()?;
     let message = trial.try_into::<Scenario>().err()?.message().trim().to_string();
     let list = message.rsplit_once("expected ").map(|(_, l)| l)?;

@@ -44,6 +44,8 @@ pub fn changed_leaves(doc: &Value, reference: &Value, path: &mut KeyPath, out: &
                 path.0.push(Segment::Key(k.clone()));
                 match r.get(k) {
                     Some(rv) => changed_leaves(v, rv, path, out),
+                    // a table of optional keys the reference leaves out (`[sensors]`): its leaves, one by one
+                    None if v.is_table() && crate::keys::is_optional_table(&path.pattern()) => changed_leaves(v, &Value::Table(Default::default()), path, out),
                     None => out.push((path.clone(), v.clone())),
                 }
                 path.0.pop();

@@ -76,6 +76,10 @@ pub enum ConfigError {
         /// What was expected.
         message: String,
     },
+    /// An argument of a command or a study (not a scenario key) is wrong; the
+    /// message names it (`--samples 0: ...`).
+    #[error("{0}")]
+    Argument(String),
     /// The scenario reads but is not valid (a range check, an unreachable pose).
     #[error("invalid scenario: {0}")]
     Invalid(String),
@@ -127,7 +131,7 @@ pub const MAX_FILE_BYTES: u64 = 1 << 20;
 pub fn read_text(path: &Path) -> Result<String, ConfigError> {
     use std::io::Read;
     let err = |message: String| ConfigError::Read { path: path.display().to_string(), message };
-    let file = std::fs::File::open(path).map_err(|e| err(e.to_string()))?;
+    let file = crate::read::open_regular(path, u64::MAX).map_err(|e| err(e.message))?;
     let mut bytes = Vec::new();
     file.take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes).map_err(|e| err(e.to_string()))?;
     if bytes.len() as u64 > MAX_FILE_BYTES {
@@ -238,6 +242,7 @@ fn deserialize(merged: &Value, reference: &Value, origin: &str) -> Result<Scenar
     merge::changed_leaves(merged, reference, &mut KeyPath::default(), &mut leaves);
     for (path, value) in leaves {
         let mut trial = reference.clone();
+        path.create_tables(&mut trial);
         if path.insert(&mut trial, value.clone()).is_err() {
             continue;
         }

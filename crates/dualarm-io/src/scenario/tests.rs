@@ -116,6 +116,32 @@ fn type_errors_speak_of_values_not_rust_types() {
 
 #[test]
 fn a_scenario_file_is_read_only_up_to_its_size_limit() {
+    // a device is refused before it is read (it could be read forever)
     let e = load(Some(std::path::Path::new("/dev/zero")), &[]).unwrap_err().to_string();
-    assert!(e.contains("/dev/zero") && e.contains("larger than 1024 kB"), "{e}");
+    assert!(e.contains("/dev/zero") && e.contains("not a regular file"), "{e}");
+    let big = std::env::temp_dir().join(format!("dualarm-io-big-{}.toml", std::process::id()));
+    std::fs::write(&big, vec![b'#'; (MAX_FILE_BYTES + 1) as usize]).unwrap();
+    let e = load(Some(&big), &[]).unwrap_err().to_string();
+    std::fs::remove_file(&big).unwrap();
+    assert!(e.contains("larger than 1024 kB"), "{e}");
+}
+
+#[test]
+fn optional_tables_and_keys_are_named_as_such() {
+    // a valid table given a single value: what it holds, not "unknown key"
+    for (set, key) in [("sensors=1", "sensors.encoder_counts"), ("actuators=1", "actuators.torque_limit"), ("controller.adaptation=1", "controller.adaptation.sigma")] {
+        let e = resolve("", "t", None, &sets(&[set])).unwrap_err().to_string();
+        assert!(!e.contains("unknown key") && e.contains("a table") && e.contains(key), "{set}: {e}");
+    }
+    // every key of a table, the optional ones too
+    let e = resolve("", "t", None, &sets(&["sim=1"])).unwrap_err().to_string();
+    assert!(e.contains("sim.duration") && e.contains("sim.dt") && e.contains("sim.integrator") && e.contains("sim.seed"), "{e}");
+    // an optional enumerated key names its values
+    let e = resolve("", "t", None, &sets(&["sensors.velocity=bogus"])).unwrap_err().to_string();
+    assert!(e.contains("`sensors.velocity`") && e.contains("exact") && e.contains("filtered"), "{e}");
+    let e = resolve("", "t", None, &sets(&["sim.integrator=bogus"])).unwrap_err().to_string();
+    assert!(e.contains("`sim.integrator`") && e.contains("rk4") && e.contains("ros2"), "{e}");
+    // inside a known table, its keys, not a near name elsewhere
+    let e = resolve("", "t", None, &sets(&["trajectory.speed=1"])).unwrap_err().to_string();
+    assert!(!e.contains("sim.seed") && e.contains("trajectory.duration"), "{e}");
 }

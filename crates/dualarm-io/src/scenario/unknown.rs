@@ -30,7 +30,18 @@ pub fn check_path(path: &KeyPath, reference: &Value, origin: &str) -> Result<(),
                 Some(x) => x,
                 None if crate::keys::is_optional(&path.pattern()) => return Ok(()),
                 None if crate::keys::is_optional(&here.pattern()) => return Ok(()),
-                None if crate::keys::is_optional_table(&here.pattern()) => return Err(unknown(origin, path, &known_keys(&toml::Table::new(), path))),
+                // the table itself (`--set sensors=...`): its value's type is checked by deserialisation
+                None if crate::keys::is_optional_table(&here.pattern()) && here == *path => return Ok(()),
+                None if crate::keys::is_optional_table(&here.pattern()) => {
+                    let mut rest = here.clone();
+                    for s2 in &path.0[here.0.len()..] {
+                        rest = rest.child(s2.clone());
+                        if !crate::keys::is_optional(&rest.pattern()) && !crate::keys::is_optional_table(&rest.pattern()) {
+                            return Err(unknown(origin, &rest, &known_keys(&toml::Table::new(), &rest)));
+                        }
+                    }
+                    return Ok(());
+                }
                 None => return Err(unknown(origin, &here, &known_keys(t, &here))),
             },
             // an index beyond the reference's length is checked against its first element
@@ -105,12 +116,17 @@ fn unknown(origin: &str, path: &KeyPath, siblings: &[String]) -> ConfigError {
     };
     let parent = KeyPath(path.0[..path.0.len().saturating_sub(1)].to_vec());
     let prefix = if parent.0.is_empty() { String::new() } else { format!("{parent}.") };
-    let hint = match nearest(&name, siblings.iter().map(String::as_str)) {
-        Some(best) => format!("; did you mean `{prefix}{best}`?"),
-        None => match nearest_anywhere(&name) {
+    // a near name among its siblings; else, inside a known table, the siblings
+    // themselves (a near name in another table is a guess: `trajectory.speed`
+    // is not `sim.seed`); at the top level a near key anywhere
+    let listed = || format!("; known keys here: {}", siblings.iter().map(|s| format!("{prefix}{s}")).collect::<Vec<_>>().join(", "));
+    let hint = match (nearest(&name, siblings.iter().map(String::as_str)), parent.0.is_empty()) {
+        (Some(best), _) => format!("; did you mean `{prefix}{best}`?"),
+        (None, false) if !siblings.is_empty() => listed(),
+        (None, _) => match nearest_anywhere(&name) {
             Some(best) => format!("; did you mean `{best}`?"),
             None if siblings.is_empty() => String::new(),
-            None => format!("; known keys here: {}", siblings.join(", ")),
+            None => listed(),
         },
     };
     ConfigError::UnknownKey { origin: origin.to_string(), key, hint }

@@ -68,8 +68,21 @@ impl SweepData {
         let random = manifest.random.iter().map(|r| Random::parse(r).map_err(|e| bad(e.to_string()))).collect::<Result<Vec<_>, _>>()?;
         let keys: Vec<String> = grid.iter().map(|v| v.key.clone()).chain(random.iter().map(|r| r.key.clone())).collect();
         let path = dir.join(RESULTS);
-        let mut reader = csv::Reader::from_path(&path).map_err(|e| ReportError::format(&path, e.to_string()))?;
+        let file = dualarm_io::read::open_regular(&path, dualarm_io::read::MAX_RESULTS_BYTES).map_err(|e| ReportError::format(&e.path, e.message))?;
+        let mut reader = csv::Reader::from_reader(file);
         let header = reader.headers().map_err(|e| ReportError::format(&path, e.to_string()))?.clone();
+        // the header a sweep of this manifest writes, whole: a cut or edited one is refused
+        let expected = dualarm_io::sweep_folder::parse_line(&dualarm_io::sweep_folder::results_header(&keys)).unwrap_or_default();
+        if header != expected {
+            return Err(ReportError::format(
+                &path,
+                format!(
+                    "its header is not the one the sweep of {MANIFEST} writes ({} fields, expected {}: run, the varied keys, status, the figures, error)",
+                    header.len(),
+                    expected.len()
+                ),
+            ));
+        }
         let col = |name: &str| header.iter().position(|h| h == name).ok_or_else(|| ReportError::format(&path, format!("missing column `{name}`")));
         let run_c = col("run")?;
         let key_c = keys.iter().map(|k| col(k)).collect::<Result<Vec<_>, _>>()?;
@@ -77,10 +90,16 @@ impl SweepData {
         let metric_c = figure_names().map(col).collect::<Result<Vec<_>, _>>()?;
         let error_c = col("error")?;
         let mut rows = Vec::new();
+        let mut seen = std::collections::BTreeSet::new();
         for (line, rec) in reader.records().enumerate() {
             let rec = rec.map_err(|e| ReportError::format(&path, e.to_string()))?;
             let field = |k: usize| rec.get(k).unwrap_or("").to_string();
-            let run = field(run_c).parse().map_err(|_| ReportError::format(&path, format!("line {}: run `{}` is not a run index", line + 2, field(run_c))))?;
+            let run: usize =
+                field(run_c).parse().map_err(|_| ReportError::format(&path, format!("line {}: run `{}` is not a run index", line + 2, field(run_c))))?;
+            if run >= manifest.runs || !seen.insert(run) {
+                let why = if run >= manifest.runs { format!("beyond the {} runs of {MANIFEST}", manifest.runs) } else { "given twice".into() };
+                return Err(ReportError::format(&path, format!("line {}: run {run} is {why}", line + 2)));
+            }
             let metrics = metric_c.iter().map(|&k| field(k).parse::<f64>().unwrap_or(f64::NAN)).collect();
             rows.push(SweepRow { run, values: key_c.iter().map(|&k| field(k)).collect(), status: field(status_c), metrics, error: field(error_c) });
         }

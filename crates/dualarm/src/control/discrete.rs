@@ -96,6 +96,7 @@ impl<C: Controller> DiscreteController<C> {
         if state.len() != self.state.len() {
             return Err(ParamError::new("controller state", format!("{} values", state.len()), format!("{} values", self.state.len())));
         }
+        finite_all("state", state)?;
         self.state.copy_from_slice(state);
         Ok(())
     }
@@ -109,6 +110,7 @@ impl<C: Controller> DiscreteController<C> {
         if w_hat.len() != n {
             return Err(ParamError::new("w_hat", format!("{} values", w_hat.len()), format!("{n} values (nodes x 6)")));
         }
+        finite_all("w_hat", w_hat)?;
         self.state[..n].copy_from_slice(w_hat);
         Ok(())
     }
@@ -123,8 +125,17 @@ impl<C: Controller> DiscreteController<C> {
         if self.state.len() != n + 2 {
             return Err(ParamError::new("sigma0_hat", "(M, J)", "a controller with an object model (paper, paper-no-nn)"));
         }
+        finite_all("sigma0_hat", sigma0.as_slice())?;
         self.state[n] = sigma0.x;
         self.state[n + 1] = sigma0.y;
         Ok(())
+    }
+}
+
+/// Refuses a value that is not finite, naming it with its index.
+fn finite_all(name: &str, values: &[f64]) -> Result<(), ParamError> {
+    match values.iter().position(|v| !v.is_finite()) {
+        Some(k) => Err(ParamError::new(format!("{name}[{k}]"), values[k], "a finite number")),
+        None => Ok(()),
     }
 }

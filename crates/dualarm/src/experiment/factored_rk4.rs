@@ -97,6 +97,7 @@ impl FactoredRk4 {
         check_state_length(system, x, t0)?;
         for k in 0..steps {
             self.step_observed(system, t0 + k as f64 * dt, x, dt, observer)?;
+            crate::sim::interrupted(observer, t0 + (k + 1) as f64 * dt)?;
         }
         let t = t0 + steps as f64 * dt;
         system.derivative(t, x, &mut self.k1)?;

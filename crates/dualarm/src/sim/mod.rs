@@ -58,6 +58,11 @@ impl Integrator {
 pub trait Observer<S: ?Sized> {
     /// Called once per step, first at `t0`.
     fn observe(&mut self, t: f64, x: &[f64], system: &S);
+    /// Asked after each step: true ends the run there with
+    /// [`PoseError::Interrupted`] (a front end's Ctrl-C, a time budget). False by default.
+    fn stop(&mut self) -> bool {
+        false
+    }
 }
 
 /// An observer that records nothing.
@@ -95,6 +100,7 @@ pub fn simulate_with<S: LinearlyImplicit, O: Observer<S>>(
             let mut ros = rosenbrock::Ros2::new(system.dim());
             for k in 0..steps {
                 ros.step_observed(system, t0 + k as f64 * dt, x, dt, observer)?;
+                interrupted(observer, t0 + (k + 1) as f64 * dt)?;
             }
             ros.observe_at(system, t0 + steps as f64 * dt, x, observer)
         }
@@ -114,8 +120,19 @@ pub fn simulate<S: System, O: Observer<S>>(system: &mut S, x: &mut [f64], t0: f6
     for k in 0..steps {
         let t = t0 + k as f64 * dt;
         rk.step_observed(system, t, x, dt, observer)?;
+        interrupted(observer, t + dt)?;
     }
     rk.observe_at(system, t0 + steps as f64 * dt, x, observer)
+}
+
+/// Ends a run at `t` when `observer` asks to ([`Observer::stop`]).
+#[inline]
+pub fn interrupted<S: ?Sized, O: Observer<S> + ?Sized>(observer: &mut O, t: f64) -> Result<(), SimError> {
+    if observer.stop() {
+        Err(SimError { t, cause: PoseError::Interrupted })
+    } else {
+        Ok(())
+    }
 }
 
 /// Refuses a state whose length is not the system's.
