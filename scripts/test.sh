@@ -9,6 +9,16 @@ cd "$(dirname "$0")/.."
 export DUALARM_ROOT="$PWD"
 source scripts/target-level.sh
 
+cat <<'SAY'
+== what the tests need and what this command installs when it is missing
+   needs: Rust stable (cargo), python3 >= 3.9 with venv, network access to Debian's and
+   PyPI's package servers for a first run, about 2 GB of disk under target/
+   installs (as root, with apt-get, quietly; no service is started or left enabled):
+     chromium (the report's browser tests), slurm-wlm and munge (the Slurm test, which
+     starts its own one-node cluster and stops it)
+   makes: target/py-venv, a Python venv with the pins of scripts/setup/30-python.sh
+   not root: the missing Debian packages are named, with the command that installs them
+SAY
 for setup in scripts/setup/*.sh; do
     [ -e "$setup" ] || continue
     echo "== set-up: $(basename "$setup" .sh)"

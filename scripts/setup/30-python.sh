@@ -6,7 +6,7 @@
 # DUALARM_PYTHON picks the interpreter (default python3, >= 3.9).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-PINS="maturin==1.16.0 numpy==2.4.6 mujoco==3.17.0 pytest==9.2.0 pin==4.1.0 example-robot-data==6.0.0"
+PINS="maturin==1.16.0 numpy==2.4.6 mujoco==3.17.0 pytest==9.2.0 pin==4.1.0 example-robot-data==6.0.0 hypothesis==6.170.15"
 VENV="${DUALARM_VENV:-$PWD/target/py-venv}"
 PY="${DUALARM_PYTHON:-python3}"
 

@@ -89,14 +89,14 @@ macro_rules! figures {
 }
 
 figures! {
-    "max_abs_error_x", "max_abs_error.x", "m", "largest |e_x| over the run" => |f| num(f.summary.max_abs_error[0]);
-    "max_abs_error_y", "max_abs_error.y", "m", "largest |e_y| over the run" => |f| num(f.summary.max_abs_error[1]);
-    "max_abs_error_theta", "max_abs_error.theta", "rad", "largest |e_θ| over the run" => |f| num(f.summary.max_abs_error[2]);
+    "max_abs_error_x", "max_abs_error.x", "m", "largest |e_x| while the object is held (the whole run on the rigid grasp)" => |f| num(f.summary.max_abs_error[0]);
+    "max_abs_error_y", "max_abs_error.y", "m", "largest |e_y| while held" => |f| num(f.summary.max_abs_error[1]);
+    "max_abs_error_theta", "max_abs_error.theta", "rad", "largest |e_θ| while held" => |f| num(f.summary.max_abs_error[2]);
     "final_abs_error_x", "final_abs_error.x", "m", "|e_x| at the last sample" => |f| num(f.summary.final_abs_error[0]);
     "final_abs_error_y", "final_abs_error.y", "m", "|e_y| at the last sample" => |f| num(f.summary.final_abs_error[1]);
     "final_abs_error_theta", "final_abs_error.theta", "rad", "|e_θ| at the last sample" => |f| num(f.summary.final_abs_error[2]);
-    "min_normal_force_f1", "min_normal_force.f1", "N", "smallest normal force f_1 (< 0: contact 1 pulls)" => |f| num(f.summary.min_normal_force[0]);
-    "min_normal_force_f2", "min_normal_force.f2", "N", "smallest normal force f_2 (< 0: contact 2 pulls)" => |f| num(f.summary.min_normal_force[1]);
+    "min_normal_force_f1", "min_normal_force.f1", "N", "smallest normal force f_1 while held (< 0: contact 1 pulls)" => |f| num(f.summary.min_normal_force[0]);
+    "min_normal_force_f2", "min_normal_force.f2", "N", "smallest normal force f_2 while held (< 0: contact 2 pulls)" => |f| num(f.summary.min_normal_force[1]);
     "max_abs_torque", "max_abs_torque", "N m", "largest |τ_j| over every joint and sample" => |f| num(f.summary.max_abs_torque);
     "steps", "steps", "steps", "integration steps (or control periods) taken: the planned ones for a run that reached its end" => |f| FigureValue::Count(f.steps);
     "max_friction_ratio1", "max_friction_ratio.1", "1", "largest |λ_1|/(μ f_1): above 1 contact 1 slides (NaN on the rigid grasp)" => |f| num(f.summary.max_friction_ratio[0]);

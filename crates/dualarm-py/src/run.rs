@@ -86,7 +86,7 @@ impl PyRun {
 
     /// The summary table ``dualarm run`` prints.
     fn table(&self) -> String {
-        dualarm_io::run_folder::table::render(&self.run.summary)
+        dualarm_io::run_folder::table::render(&self.run.summary, dualarm_io::run_folder::is_paper_scenario(&self.run.scenario))
     }
 
     /// Writes the run folder ``dualarm run --out DIR`` writes (``scenario.toml``,

@@ -95,6 +95,44 @@ fn tracking(run: &RunData, stem: &str, axis: &str, sym: &str, unit: &str, paper:
     figure(stem, &format!("Fig. {}: {sym} tracking", &stem[3..4]), caption, (n, 1), panels)
 }
 
+/// The start transient the after-transient panels leave out, s: the initial
+/// offset's correction and the first contact forces (85 N and 12 N m at t = 0
+/// on the reference run, 3.5 kN on the pads) are over by then.
+pub const START_TRANSIENT: f64 = 0.1;
+
+/// `series` from `t0` on (a constant's two ends moved to `t0`).
+fn from_time(series: &Series, t0: f64) -> Series {
+    let keep: Vec<usize> = (0..series.t.len()).filter(|&i| series.t[i] >= t0).collect();
+    let mut out = Series { t: keep.iter().map(|&i| series.t[i]).collect(), y: keep.iter().map(|&i| series.y[i]).collect(), ..series.clone() };
+    if out.t.len() < 2 && series.t.len() == 2 && series.y[0] == series.y[1] {
+        out.t = vec![t0, series.t[1]];
+        out.y = series.y.clone();
+    }
+    out
+}
+
+/// Each panel beside its samples after the start transient (t ≥
+/// [`START_TRANSIENT`]), on its own scale: a grid of two columns. Without
+/// samples after it (a short run, an object dropped before it) the panels alone.
+fn with_after_transient(run: &RunData, panels: Vec<Panel>, caption: &mut String) -> ((usize, usize), Vec<Panel>) {
+    let t = run.t();
+    let rows = panels.len();
+    let held_after = drop_time(run).is_none_or(|td| td > 2.0 * START_TRANSIENT);
+    if t.iter().filter(|&&v| v >= START_TRANSIENT).count() < 2 || !held_after {
+        return ((rows, 1), panels);
+    }
+    caption.push_str(&format!(
+        " Right: the same from t = {START_TRANSIENT} s on, after the start transient, on its own scale (the transient sets the left column's)."
+    ));
+    let mut out = Vec::with_capacity(2 * rows);
+    for p in panels {
+        let tail = Panel { y_label: format!("{}, t ≥ {START_TRANSIENT} s", p.y_label), x_label: p.x_label.clone(), series: p.series.iter().map(|s| from_time(s, START_TRANSIENT)).collect() };
+        out.push(p);
+        out.push(tail);
+    }
+    ((rows, 2), out)
+}
+
 /// Figure 7: the resultant force and moment on the object, F_z^d against F_z.
 fn resultant(run: &RunData) -> Figure {
     let comps = [("x", "F_x [N]", "F_x"), ("y", "F_y [N]", "F_y"), ("m", "M_z [N m]", "M_z")];
@@ -108,13 +146,9 @@ fn resultant(run: &RunData) -> Figure {
             panel(label, s)
         })
         .collect();
-    figure(
-        "fig7_resultant",
-        "Fig. 7: resultant on the object, F_z = E F",
-        "The total force and moment the two contacts apply to the object, about its centre (world axes): the controller's desired F_z^d (dashed) and the plant's actual F_z (solid). The paper's Figure 7 shows them going to zero at rest; with gravity along −Y, F_y holds the object's weight M g at rest.".into(),
-        (3, 1),
-        panels,
-    )
+    let mut caption = String::from("The total force and moment the two contacts apply to the object, about its centre (world axes): the controller's desired F_z^d (dashed) and the plant's actual F_z (solid). The paper's Figure 7 shows them going to zero at rest; with gravity along −Y, F_y holds the object's weight M g at rest.");
+    let (grid, panels) = with_after_transient(run, panels, &mut caption);
+    figure("fig7_resultant", "Fig. 7: resultant on the object, F_z = E F", caption, grid, panels)
 }
 
 /// The contact forces F = (f1, λ1, f2, λ2) of eq. 4 and the contact moments n_i, with the desired F^d = E⁺ F_z^d.
@@ -127,17 +161,14 @@ fn contact_forces(run: &RunData) -> Figure {
         }
         s
     };
-    figure(
-        "contact_forces",
-        "Contact forces",
-        "Normal forces f_i (> 0 presses into the object, < 0 pulls), tangential forces λ_i along the face, and contact moments n_i (the moment each contact applies to the object; μ is kept for the friction coefficient). Solid: the plant's; dashed: the controller's F^d = E⁺ F_z^d (eq. 18), which has no squeeze, so one normal force can turn tensile.".into(),
-        (3, 1),
-        vec![
-            panel("f_i [N]", pair("f1", "f2", "f1_d", "f2_d", "f1", "f2")),
-            panel("λ_i [N]", pair("lambda1", "lambda2", "lambda1_d", "lambda2_d", "λ1", "λ2")),
-            panel("n_i [N m]", vec![line(run, "n1 (contact 1)", "mu1", 1.0, 0, Stroke::Solid), line(run, "n2 (contact 2)", "mu2", 1.0, 3, Stroke::Solid)]),
-        ],
-    )
+    let mut caption = String::from("Normal forces f_i (> 0 presses into the object, < 0 pulls), tangential forces λ_i along the face, and contact moments n_i (the moment each contact applies to the object; μ is kept for the friction coefficient). Solid: the plant's; dashed: the controller's F^d = E⁺ F_z^d (eq. 18), which has no squeeze, so one normal force can turn tensile.");
+    let panels = vec![
+        panel("f_i [N]", pair("f1", "f2", "f1_d", "f2_d", "f1", "f2")),
+        panel("λ_i [N]", pair("lambda1", "lambda2", "lambda1_d", "lambda2_d", "λ1", "λ2")),
+        panel("n_i [N m]", vec![line(run, "n1 (contact 1)", "mu1", 1.0, 0, Stroke::Solid), line(run, "n2 (contact 2)", "mu2", 1.0, 3, Stroke::Solid)]),
+    ];
+    let (grid, panels) = with_after_transient(run, panels, &mut caption);
+    figure("contact_forces", "Contact forces", caption, grid, panels)
 }
 
 /// |λ_i|/f_i: the friction coefficient each contact would need; and |λ_i|/(μ f_i) when the plant has friction.
@@ -154,6 +185,7 @@ fn traction(run: &RunData) -> Figure {
         clipped += held.iter().filter(|v| **v > clip).count();
         series.push(Series::new(format!("|λ|/f, {label}"), run.t(), &y, color, Stroke::Solid));
     }
+    series.push(constant(run, &format!("clip at {clip:.3} (values above drawn here)"), clip, BLACK_INDEX));
     let mut panels = vec![panel("|λ_i| / f_i [-]", series)];
     let ratio = ["friction_ratio1", "friction_ratio2"];
     if ratio.iter().any(|c| run.opt(c).is_some_and(|v| v.iter().any(|x| x.is_finite()))) {
@@ -173,7 +205,7 @@ fn traction(run: &RunData) -> Figure {
         "traction",
         "Traction ratio |λ_i| / f_i",
         format!(
-            "The friction coefficient each contact would need to hold without slipping. Values above {clip:.3}, and the infinite values where f_i ≤ 0 (the contact pulls or is free), are clipped and drawn at {clip:.3} ({clipped} samples clipped). A second panel, when the plant has friction, divides by the contact's friction coefficient: above 1 the contact slips."
+            "The friction coefficient each contact would need to hold without slipping. Values above {clip:.3}, and the infinite values where f_i ≤ 0 (the contact pulls or is free), are clipped and drawn at {clip:.3}, the dashed line ({clipped} samples clipped). A second panel, when the plant has friction, divides by the contact's friction coefficient: above 1 the contact slips."
         ),
         (n, 1),
         panels,
@@ -307,6 +339,15 @@ pub fn compare_figures(runs: &[(String, RunData)]) -> Vec<Figure> {
     let labels: Vec<&str> = runs.iter().map(|(l, _)| l.as_str()).collect();
     let colors = variant_colors(&labels);
     let over = |col: &str| -> Vec<Series> { runs.iter().zip(&colors).map(|((label, run), &c)| line(run, label, col, 1.0, c, Stroke::Solid)).collect() };
+    let log_over = |col: &str| -> Vec<Series> {
+        runs.iter()
+            .zip(&colors)
+            .map(|((label, run), &c)| {
+                let y: Vec<f64> = run.col(col).iter().map(|v| if *v == 0.0 { f64::NAN } else { v.abs().log10() }).collect();
+                Series::new(label, run.t(), &y, c, Stroke::Solid)
+            })
+            .collect()
+    };
     let marks: Vec<Mark> = runs.iter().zip(&colors).filter_map(|((label, run), &c)| drop_mark(run, &format!("{label}: "), c)).collect();
     let torque_panels = (1..=6).map(|k| panel(&format!("τ{k} [N m]"), over(&format!("tau{k}")))).collect();
     let mut figs = vec![
@@ -316,6 +357,13 @@ pub fn compare_figures(runs: &[(String, RunData)]) -> Vec<Figure> {
             "The tracking errors e = z_d − z of each variant (the paper reports at most 5.000e-3 m in x, 6.000e-4 m in y and 1.500e-2 rad in θ). Each variant's colour follows from its value, the same in every comparison.".into(),
             (3, 1),
             vec![panel("e_x [m]", over("e_x")), panel("e_y [m]", over("e_y")), panel("e_θ [rad]", over("e_theta"))],
+        ),
+        figure(
+            "compare_errors_log",
+            "Tracking errors of the variants, log scale",
+            "log₁₀ |e| of each variant, so errors many decades apart (1e-10 m beside 1e-4 m) each show; an exact zero is not drawn.".into(),
+            (3, 1),
+            vec![panel("log₁₀ |e_x / 1 m|", log_over("e_x")), panel("log₁₀ |e_y / 1 m|", log_over("e_y")), panel("log₁₀ |e_θ / 1 rad|", log_over("e_theta"))],
         ),
         figure(
             "compare_normal_forces",

@@ -21,7 +21,7 @@ pub fn esc(s: &str) -> String {
 /// A number in the CLI's scientific form (`7.059e-3`, 4 significant digits), "—" when undefined.
 pub fn sci(v: f64) -> String {
     if v.is_finite() {
-        format!("{v:.3e}")
+        dualarm_io::run_folder::table::sci(v)
     } else if v.is_nan() {
         "—".into()
     } else {

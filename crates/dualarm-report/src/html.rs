@@ -20,16 +20,9 @@ const CAPTURE: &str = "window.__reportErrors=[];window.addEventListener('error',
 /// The paper's largest tracking errors (Figs. 4–6): x 5 mm, y 0.6 mm, θ 0.015 rad.
 use dualarm_io::run_folder::PAPER_MAX_ABS_ERROR as PAPER_MAX_ERROR;
 
-/// Whether a run is the paper's experiment: the reference scenario in
-/// everything but its name and its controller (the part a comparison varies).
+/// Whether a run is the paper's experiment ([`dualarm_io::run_folder::is_paper_scenario`]).
 pub fn is_paper_scenario(run: &RunData) -> bool {
-    // compared as run: a run's scenario.toml holds the step it took (sim.dt resolved)
-    let Ok(reference) = dualarm_io::scenario::load(None, &[]) else { return false };
-    let Ok(reference) = reference.build().map(|ex| ex.scenario) else { return false };
-    let mut sc = run.scenario.clone();
-    sc.name.clone_from(&reference.name);
-    sc.controller = reference.controller.clone();
-    sc == reference
+    dualarm_io::run_folder::is_paper_scenario(&run.scenario)
 }
 
 /// A ratio to the paper's value within this fraction above it is "close", not red.
@@ -46,12 +39,6 @@ fn verdict(v: f64, paper: f64) -> String {
     } else {
         format!("<td class=\"bad\">{:.2}× the paper's</td>", v / paper)
     }
-}
-
-/// The smallest of a column over the samples while the object is held.
-fn min_while_held(run: &RunData, column: &str) -> f64 {
-    let td = drop_time(run).unwrap_or(f64::INFINITY);
-    run.col(column).iter().zip(run.t()).filter(|(v, t)| **t < td && v.is_finite()).fold(f64::NAN, |m, (v, _)| m.min(*v))
 }
 
 pub(crate) fn head(title: &str) -> String {
@@ -85,13 +72,31 @@ fn animation_section(select: bool) -> String {
     s
 }
 
-pub(crate) fn figures_section(figs: &[Figure], rendered: &[Rendered], window: Option<(f64, f64)>) -> String {
+/// Why the time plots show a window.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WindowNote {
+    /// The user asked for it (`--window`).
+    Asked,
+    /// The object was dropped early: the window around the drop ([`crate::drop_window`]).
+    Drop,
+}
+
+pub(crate) fn figures_section(figs: &[Figure], rendered: &[Rendered], window: Option<(f64, f64)>, note: WindowNote) -> String {
     let mut s = String::from("<section id=\"figures\">\n<h2>Figures</h2>\n");
-    if let Some((t0, t1)) = window {
-        let _ = writeln!(
-            s,
-            "<p class=\"note\">The time plots show the window {t0} s ≤ t ≤ {t1} s (<code>--window {t0},{t1}</code>); the tables above cover the whole run.</p>"
-        );
+    match (window, note) {
+        (Some((t0, t1)), WindowNote::Asked) => {
+            let _ = writeln!(
+                s,
+                "<p class=\"note\">The time plots show the window {t0} s ≤ t ≤ {t1} s (<code>--window {t0},{t1}</code>); the tables above cover the whole run.</p>"
+            );
+        }
+        (Some((t0, t1)), WindowNote::Drop) => {
+            let _ = writeln!(
+                s,
+                "<p class=\"note\">The object was dropped early: the time plots show {t0} s ≤ t ≤ {t1} s, the time it was held and a little after the drop (<code>dualarm report DIR --window T0,T1</code> shows any other part of the run); the tables above cover the whole run.</p>"
+            );
+        }
+        (None, _) => {}
     }
     for (fig, r) in figs.iter().zip(rendered) {
         let png = file_name(&r.png);
@@ -152,37 +157,55 @@ fn status_line(run: &RunData) -> String {
     s
 }
 
-/// The summary against the paper's numbers, measured from the time series
-/// (SI units, as the CLI prints them).
+/// The value of a figure in `summary.json` (its dotted place, `[i]` for an
+/// array entry), NaN when absent or null.
+pub fn summary_figure(summary: &Value, place: &str) -> f64 {
+    let mut v = summary;
+    for part in place.split('.') {
+        let (key, index) = match part.split_once('[') {
+            Some((k, i)) => (k, i.trim_end_matches(']').parse::<usize>().ok()),
+            None => (part, None),
+        };
+        let Some(next) = v.get(key) else { return f64::NAN };
+        v = match index {
+            Some(i) => match next.get(i) {
+                Some(x) => x,
+                None => return f64::NAN,
+            },
+            None => next,
+        };
+    }
+    v.as_f64().unwrap_or(f64::NAN)
+}
+
+/// The summary against the paper's numbers: the rows the command line
+/// prints ([`dualarm_io::run_folder::table::rows`]), their values from
+/// summary.json, and against the paper only on the paper's scenario.
 fn summary_table(run: &RunData) -> String {
+    use dualarm_io::run_folder::table::{rows, sections, value_text, Paper};
     let paper_scenario = is_paper_scenario(run);
-    let paper_head = if paper_scenario { "paper (reference scenario)" } else { "paper (its own scenario, not this one)" };
+    let paper_head = if paper_scenario { "paper (reference scenario)" } else { "paper" };
     let mut s =
         format!("<table class=\"summary\">\n<thead><tr><th>quantity</th><th>unit</th><th>this run</th><th>{paper_head}</th><th></th></tr></thead>\n<tbody>\n");
-    let rows = [("max |e_x|", "e_x", "m"), ("max |e_y|", "e_y", "m"), ("max |e_θ|", "e_theta", "rad")];
-    for (k, (label, col, unit)) in rows.iter().enumerate() {
-        let v = run.max_abs(col);
-        let paper = PAPER_MAX_ERROR[k];
-        let cell = if paper_scenario { verdict(v, paper) } else { "<td class=\"note\">not compared: another scenario</td>".to_string() };
-        let _ = writeln!(s, "<tr><td>{label}</td><td>{unit}</td><td>{}</td><td>{}</td>{cell}</tr>", sci(v), sci(paper));
-    }
-    let last = run.len() - 1;
-    for (label, col, unit) in [("final |e_x|", "e_x", "m"), ("final |e_y|", "e_y", "m"), ("final |e_θ|", "e_theta", "rad")] {
-        let _ = writeln!(s, "<tr><td>{label}</td><td>{unit}</td><td>{}</td><td>0 (no steady-state error)</td><td></td></tr>", sci(run.col(col)[last].abs()));
-    }
+    let fig = |place: &str| summary_figure(&run.summary, place);
+    let (friction, squeeze) = sections([fig("max_friction_ratio.1"), fig("max_friction_ratio.2")], fig("squeeze.internal_force_error_rms"));
     let dropped = drop_time(run);
-    let (f1, f2) = (min_while_held(run, "f1"), min_while_held(run, "f2"));
-    let remark = match dropped {
-        Some(t) => format!("dropped at t = {t} s; the minima are those while held"),
-        None if !f1.is_finite() || !f2.is_finite() => "no finite value".into(),
-        None if f1.min(f2) < 0.0 => "a contact pulls (needs a rigid grasp)".into(),
-        None if f1.min(f2) == 0.0 => "a contact carries no load".into(),
-        None => "both contacts press".into(),
-    };
-    let _ = writeln!(s, "<tr><td>min f1, min f2</td><td>N</td><td>{}, {}</td><td>—</td><td>{}</td></tr>", sci(f1), sci(f2), esc(&remark));
-    let tau = (1..=6).map(|k| run.max_abs(&format!("tau{k}"))).fold(0.0, f64::max);
-    let _ = writeln!(s, "<tr><td>max |τ|</td><td>N m</td><td>{}</td><td>—</td><td></td></tr>", sci(tau));
+    for r in rows(friction, squeeze) {
+        let v = fig(r.figure.json);
+        let unit = if r.figure.name == "dropped_at" { "" } else { r.figure.unit };
+        let (paper, cell) = match r.paper {
+            Paper::Value(p) if paper_scenario => (sci(p), verdict(v, p)),
+            Paper::Value(_) => ("—".to_string(), "<td class=\"note\">not compared: another scenario</td>".to_string()),
+            Paper::Text(t) if paper_scenario => (t.to_string(), "<td></td>".to_string()),
+            _ => ("—".to_string(), "<td></td>".to_string()),
+        };
+        let text = if r.figure.name == "dropped_at" { value_text(&r, v) } else { sci(v) };
+        let _ = writeln!(s, "<tr><td>{}</td><td>{unit}</td><td>{}</td><td>{}</td>{cell}</tr>", esc(r.html_label), esc(&text), esc(&paper));
+    }
     s.push_str("</tbody>\n</table>\n");
+    if let Some(t) = dropped {
+        let _ = writeln!(s, "<p class=\"note\">The object was dropped at t = {t} s: the largest errors and the smallest forces are those while it was held (after the drop the error is its free fall), as in summary.json.</p>");
+    }
     s.push_str(&summary_details(&run.summary));
     s
 }
@@ -222,7 +245,7 @@ fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
 }
 
 /// The report page of one run.
-pub fn run_page(run: &RunData, figs: &[Figure], rendered: &[Rendered], window: Option<(f64, f64)>) -> String {
+pub fn run_page(run: &RunData, figs: &[Figure], rendered: &[Rendered], window: Option<(f64, f64)>, note: WindowNote) -> String {
     let name = &run.scenario.name;
     let mut s = head(&format!("dualarm report: {name}"));
     let _ = write!(s, "<header>\n<h1>dualarm run: {}</h1>\n<p>{}</p>\n{}</header>\n", esc(name), describe(run), status_line(run));
@@ -230,7 +253,7 @@ pub fn run_page(run: &RunData, figs: &[Figure], rendered: &[Rendered], window: O
     s.push_str(&summary_table(run));
     s.push_str("</section>\n");
     s.push_str(&animation_section(false));
-    s.push_str(&figures_section(figs, rendered, window));
+    s.push_str(&figures_section(figs, rendered, window, note));
     s.push_str(&tail(&json!({ "runs": [run_animation(name, run, MAX_FRAMES, arrow_scale(&[run]))] })));
     s
 }
@@ -259,15 +282,15 @@ pub fn compare_page(
         );
     }
     for ((label, run), (_, path)) in runs.iter().zip(paths) {
-        let tau = (1..=6).map(|k| run.max_abs(&format!("tau{k}"))).fold(0.0, f64::max);
+        let fig = |place: &str| summary_figure(&run.summary, place);
         let page = path.join(crate::REPORT_FILE);
         let report = if page.is_file() {
             format!("<a href=\"{}\">report</a>", esc(&relative_link(dir, &page)))
         } else {
             format!("<a href=\"{}\">folder</a>", esc(&relative_link(dir, path)))
         };
-        let err = |k: usize, col: &str| {
-            let v = run.max_abs(col);
+        let err = |k: usize, place: &str| {
+            let v = fig(place);
             let class = if !all_paper || !v.is_finite() {
                 ""
             } else if v <= PAPER_MAX_ERROR[k] {
@@ -284,12 +307,12 @@ pub fn compare_page(
             "<tr><td>{}</td><td>{}</td>{}{}{}<td>{}</td><td>{}</td><td>{}</td><td>{report}</td></tr>",
             esc(label),
             esc(&run.summary_str("status").unwrap_or_else(|| "unknown".into())),
-            err(0, "e_x"),
-            err(1, "e_y"),
-            err(2, "e_theta"),
-            sci(min_while_held(run, "f1")),
-            sci(min_while_held(run, "f2")),
-            sci(tau)
+            err(0, "max_abs_error.x"),
+            err(1, "max_abs_error.y"),
+            err(2, "max_abs_error.theta"),
+            sci(fig("min_normal_force.f1")),
+            sci(fig("min_normal_force.f2")),
+            sci(fig("max_abs_torque"))
         );
     }
     s.push_str("</tbody>\n</table>\n");
@@ -298,9 +321,9 @@ pub fn compare_page(
     } else {
         s.push_str("<p class=\"note\">Some variants change the paper's scenario (beyond its controller): they are not compared with the paper's values.</p>\n");
     }
-    s.push_str("<p class=\"note\">A variant's own figures and report: <code>dualarm report DIR/&lt;variant&gt;</code>. Minimum forces of a dropped variant are those while held.</p>\n</section>\n");
+    s.push_str("<p class=\"note\">A variant's own figures and report: <code>dualarm report DIR/&lt;variant&gt;</code>. The errors and minimum forces of a dropped variant are those while held, as in its summary.json.</p>\n</section>\n");
     s.push_str(&animation_section(true));
-    s.push_str(&figures_section(figs, rendered, window));
+    s.push_str(&figures_section(figs, rendered, window, WindowNote::Asked));
     let frames = (MAX_FRAMES / runs.len().max(1)).clamp(300, MAX_FRAMES);
     let all: Vec<&RunData> = runs.iter().map(|(_, r)| r).collect();
     let scale = arrow_scale(&all);

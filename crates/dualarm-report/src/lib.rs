@@ -109,15 +109,34 @@ fn render_all(figs: &[plot::Figure], dir: &Path) -> Result<(Vec<PathBuf>, Vec<pl
 /// Writes the figures and `report.html` of the run folder `dir`; the time
 /// plots show `window` (t0, t1) when given, else the whole run.
 pub fn write_run_report(dir: &Path, window: Option<Window>) -> Result<ReportFiles, ReportError> {
-    let window = Window::pair(window);
     let run = RunData::load(dir)?;
+    let (window, note) = match Window::pair(window) {
+        Some(w) => (Some(w), html::WindowNote::Asked),
+        None => match drop_window(&run) {
+            Some(w) => (Some(w), html::WindowNote::Drop),
+            None => (None, html::WindowNote::Asked),
+        },
+    };
     let shown = windowed(&run, window, dir)?;
     let figs = figures::run_figures(&shown);
     let (files, rendered) = render_all(&figs, dir)?;
-    let page = html::run_page(&run, &figs, &rendered, window);
+    let page = html::run_page(&run, &figs, &rendered, window, note);
     let html = dir.join(REPORT_FILE);
     write_atomic(&html, page.as_bytes())?;
     Ok(ReportFiles { figures: files, html })
+}
+
+/// The time plots' window of a dropped run when none is asked for: from the
+/// start to half as long again after the drop (at least 2 ms after it), so the
+/// time the object was held fills the plots; None when the object was held
+/// for most of the run (the window would cover 90 % of it or more).
+pub fn drop_window(run: &RunData) -> Option<(f64, f64)> {
+    let td = figures::drop_time(run)?;
+    let t = run.t();
+    let (first, last) = (t[0], t[t.len() - 1]);
+    // to the nanosecond, so the page prints 0.0099, not 0.009899999999999999
+    let end = ((td + (0.5 * (td - first)).max(2e-3)) * 1e9).round() / 1e9;
+    (end < first + 0.9 * (last - first) && run.window(first, end).len() >= 2).then_some((first, end))
 }
 
 /// Writes the overlay figures and `report.html` of a comparison into `dir`:

@@ -377,7 +377,19 @@ fn refuse_input_as_output(dirs: &[PathBuf], out: &Path) -> Result<(), StudyError
 fn plan_of(m: &Manifest) -> Result<Plan, StudyError> {
     let grid = m.grid.iter().map(|g| Vary::parse(g)).collect::<Result<Vec<_>, _>>()?;
     let random = m.random.iter().map(|r| Random::parse(r)).collect::<Result<Vec<_>, _>>()?;
-    Ok(Plan::new(grid, random, m.samples, m.seed)?)
+    if m.samples == 0 {
+        return Err(StudyError::invalid(format!("{}: samples = 0: expected at least 1 draw per grid combination", sweep_folder::MANIFEST)));
+    }
+    let plan = Plan::new(grid, random, m.samples, m.seed)?;
+    if plan.len() != m.runs {
+        return Err(StudyError::invalid(format!(
+            "{}: runs = {}, but its grid and samples give {} runs: the file was edited",
+            sweep_folder::MANIFEST,
+            m.runs,
+            plan.len()
+        )));
+    }
+    Ok(plan)
 }
 
 /// The varied keys of a manifest's sweep, in results.csv order.
@@ -391,8 +403,8 @@ pub fn rerun_scenario(dir: &Path, id: usize) -> Result<dualarm::Scenario, StudyE
         .map_err(StudyError::invalid)?
         .ok_or_else(|| StudyError::invalid(format!("{} is not a sweep folder (no {})", dir.display(), sweep_folder::MANIFEST)))?;
     let plan = plan_of(&m)?;
-    if id >= plan.len() || id >= m.runs {
-        return Err(StudyError::invalid(format!("--rerun {id}: the sweep in {} has runs 0 to {}", dir.display(), plan.len().min(m.runs).saturating_sub(1))));
+    if id >= plan.len() {
+        return Err(StudyError::invalid(format!("--rerun {id}: the sweep in {} has runs 0 to {}", dir.display(), plan.len().saturating_sub(1))));
     }
     let source = ScenarioSource { path: m.scenario_path.as_ref().map(PathBuf::from), text: m.scenario_text.clone(), sets: m.sets.clone() };
     let sets: Vec<String> = plan.settings(id).into_iter().map(|(k, v)| format!("{k}={v}")).collect();

@@ -210,11 +210,14 @@ where
 /// The figures a run is judged by.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Summary {
-    /// max_t |z_d − z| per axis (x m, y m, θ rad).
+    /// max |z_d − z| per axis (x m, y m, θ rad) over the samples while the
+    /// object is held (every sample on the rigid grasp): after a drop the
+    /// error is the object's free fall, not tracking. NaN without a held sample.
     pub max_abs_error: [f64; 3],
     /// |z_d − z| at the last sample (t = sim.duration for a run that reached its end).
     pub final_abs_error: [f64; 3],
-    /// min_t f_i, N (negative: the contact pulls).
+    /// min f_i over the samples while the object is held, N (negative: the
+    /// contact pulls; after a drop the pads carry nothing). NaN without a held sample.
     pub min_normal_force: [f64; 2],
     /// max_t max_k |τ_k|, N m.
     pub max_abs_torque: f64,
@@ -257,6 +260,8 @@ pub struct Summary {
     pub internal_force_prediction_error_max: f64,
     /// Running sums for the two RMS figures: (Σ err², count), asked then predicted.
     error_sums: [(f64, usize); 2],
+    /// Samples taken while the object was held.
+    held_samples: usize,
 }
 
 impl Summary {
@@ -322,13 +327,19 @@ impl Summary {
                 }
             }
         }
+        let held = row.0[c.held] != 0.0;
         for k in 0..3 {
             let e = row.0[c.e + k].abs();
-            self.max_abs_error[k] = self.max_abs_error[k].max(e);
+            if held {
+                self.max_abs_error[k] = self.max_abs_error[k].max(e);
+            }
             self.final_abs_error[k] = e;
         }
-        self.min_normal_force[0] = self.min_normal_force[0].min(row.0[c.f1]);
-        self.min_normal_force[1] = self.min_normal_force[1].min(row.0[c.f2]);
+        if held {
+            self.held_samples += 1;
+            self.min_normal_force[0] = self.min_normal_force[0].min(row.0[c.f1]);
+            self.min_normal_force[1] = self.min_normal_force[1].min(row.0[c.f2]);
+        }
         for k in 0..6 {
             self.max_abs_torque = self.max_abs_torque.max(row.0[c.tau + k].abs());
         }
@@ -396,6 +407,11 @@ impl Summary {
             self.max_gap = [nan; 2];
             self.max_internal_force_d = nan;
             self.max_squeeze_violation = nan;
+        }
+        if self.held_samples == 0 {
+            // dropped from the first sample: nothing was tracked or pressed while held
+            self.max_abs_error = [f64::NAN; 3];
+            self.min_normal_force = [f64::NAN; 2];
         }
         self.max_friction_ratio = self.max_friction_ratio.map(|r| if r == f64::NEG_INFINITY { f64::NAN } else { r });
         self.max_cone_ratio = self.max_cone_ratio.map(|r| if r == f64::NEG_INFINITY { f64::NAN } else { r });

@@ -55,14 +55,16 @@ pub fn execute(args: &RunArgs) -> Result<u8, CliError> {
         ex.describe_steps()
     )?;
     let report = (!args.no_plots).then_some(window);
+    let paper = dualarm_io::run_folder::is_paper_scenario(&ex.scenario);
     let folder = dualarm_study::run::run_into(ex, &dir, RunOptions { replace: args.force, report })?;
-    print_run(&folder)
+    print_run(&folder, paper)
 }
 
-/// What a run into a folder prints: its table, its files, how it ended, its report.
-pub fn print_run(folder: &RunFolder) -> Result<u8, CliError> {
+/// What a run into a folder prints: its table (the paper's column when it is
+/// the paper's experiment, `paper`), its files, how it ended, its report.
+pub fn print_run(folder: &RunFolder, paper: bool) -> Result<u8, CliError> {
     let o = &folder.outcome;
-    out!("{}", dualarm_io::run_folder::table::render(&o.summary))?;
+    out!("{}", dualarm_io::run_folder::table::render(&o.summary, paper))?;
     if let Some(w) = &folder.report_warning {
         errln!("warning: {w}");
     }

@@ -145,8 +145,9 @@ fn rerun(args: &SweepArgs, id: usize) -> Result<u8, CliError> {
     outln!("sweep {}: run {id} alone, scenario `{}`", dir.display(), scenario.name)?;
     let ex = dualarm_study::prepare(&scenario)?.experiment;
     let report = (!args.no_plots).then_some(None);
+    let paper = dualarm_io::run_folder::is_paper_scenario(&ex.scenario);
     let folder = dualarm_study::run::run_into(ex, &out, RunOptions { replace: false, report })?;
-    crate::commands::run::print_run(&folder)
+    crate::commands::run::print_run(&folder, paper)
 }
 
 /// Joins the finished shard folders of one sweep into `--out`.

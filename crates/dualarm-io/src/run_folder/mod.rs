@@ -37,6 +37,19 @@ use dualarm::sim::{Observer, System};
 use dualarm::{Experiment, Scenario, SimError};
 
 pub use digest::{Digest, FileDigest};
+/// Whether `scenario` is the paper's experiment: the reference scenario in
+/// everything but its name and its controller (the part a comparison varies),
+/// compared as run (sim.dt resolved, as a run folder's scenario.toml holds it).
+/// Only such a run is compared with the paper's numbers.
+pub fn is_paper_scenario(scenario: &Scenario) -> bool {
+    let Ok(reference) = crate::scenario::load(None, &[]) else { return false };
+    let Ok(reference) = reference.build().map(|ex| ex.scenario) else { return false };
+    let mut sc = scenario.clone();
+    sc.name.clone_from(&reference.name);
+    sc.controller = reference.controller.clone();
+    sc == reference
+}
+
 pub use summary::{document as summary_document, SummaryInput, PAPER_MAX_ABS_ERROR, PAPER_SOURCE};
 pub use timeseries::TimeseriesWriter;
 pub use verify::{is_report_file, replaceable_run, verify, REPORT_FILE};

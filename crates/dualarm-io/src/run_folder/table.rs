@@ -1,81 +1,136 @@
 //! The short table of a run's summary, its figures beside the paper's: what
-//! `dualarm run` prints and Python's `Run.table()` returns. Each row is a
-//! figure of the figure table ([`crate::figures`]), by name: its value and
-//! unit are the table's, only the short label is this table's own.
+//! `dualarm run` prints, Python's `Run.table()` returns and report.html shows.
+//! Each row is a figure of the figure table ([`crate::figures`]), by name: its
+//! value and unit are the table's, only the short label is this table's own.
+//! [`rows`] chooses the rows once; [`render`] prints them, and the report
+//! draws the same rows as HTML.
 
 use dualarm::record::Summary;
 
 use super::PAPER_MAX_ABS_ERROR;
-use crate::figures::{figure, RunFigures};
+use crate::figures::{figure, Figure, RunFigures};
 
-/// The value of figure `name` (NaN for a name the figure table lacks: a
-/// programming error the table's test catches).
-fn value(s: &Summary, name: &str) -> f64 {
-    let f = RunFigures { summary: s, steps: s.steps };
-    figure(name).map_or(f64::NAN, |fig| (fig.value)(&f).as_f64())
+/// What the paper's column says of a row.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Paper {
+    /// The paper's largest error (Figs. 4–6), compared on the paper's scenario only.
+    Value(f64),
+    /// A remark ("0 (no steady-state error)").
+    Text(&'static str),
+    /// Nothing to compare.
+    None,
 }
 
-/// A number for a table: 4 significant digits, or "-" when not finite.
+/// One row of the table.
+#[derive(Debug, Clone, Copy)]
+pub struct Row {
+    /// The short label (`max |e_x|`).
+    pub label: &'static str,
+    /// The label with Greek letters, for the report (`max |e_θ|`).
+    pub html_label: &'static str,
+    /// The figure it shows.
+    pub figure: &'static Figure,
+    /// The paper's column.
+    pub paper: Paper,
+}
+
+fn row(label: &'static str, html_label: &'static str, name: &str, paper: Paper) -> Row {
+    Row { label, html_label, figure: figure(name).unwrap_or_else(|| panic!("the figure table has no {name}")), paper }
+}
+
+/// The rows of a run's table: the tracking errors, the forces and torques;
+/// with a friction law (`friction`) how near the cones the contacts came, how
+/// far they slid and whether the object was held; with an F^d (`squeeze`)
+/// the internal force asked for against the one delivered.
+pub fn rows(friction: bool, squeeze: bool) -> Vec<Row> {
+    let p = PAPER_MAX_ABS_ERROR;
+    let mut out = vec![
+        row("max |e_x|", "max |e_x|", "max_abs_error_x", Paper::Value(p[0])),
+        row("max |e_y|", "max |e_y|", "max_abs_error_y", Paper::Value(p[1])),
+        row("max |e_theta|", "max |e_θ|", "max_abs_error_theta", Paper::Value(p[2])),
+        row("final |e_x|", "final |e_x|", "final_abs_error_x", Paper::Text("0 (no steady-state error)")),
+        row("final |e_y|", "final |e_y|", "final_abs_error_y", Paper::Text("0")),
+        row("final |e_theta|", "final |e_θ|", "final_abs_error_theta", Paper::Text("0")),
+        row("min f1", "min f1", "min_normal_force_f1", Paper::None),
+        row("min f2", "min f2", "min_normal_force_f2", Paper::None),
+        row("max |tau|", "max |τ|", "max_abs_torque", Paper::None),
+    ];
+    if friction {
+        out.extend([
+            row("max |l1|/(mu f1)", "max |λ1|/(μ f1)", "max_friction_ratio1", Paper::None),
+            row("max |l2|/(mu f2)", "max |λ2|/(μ f2)", "max_friction_ratio2", Paper::None),
+            row("max cone ratio 1", "max cone ratio 1", "max_cone_ratio1", Paper::None),
+            row("max cone ratio 2", "max cone ratio 2", "max_cone_ratio2", Paper::None),
+            row("max slip 1", "max slip 1", "max_slip1", Paper::None),
+            row("max slip 2", "max slip 2", "max_slip2", Paper::None),
+            row("held", "held", "dropped_at", Paper::None),
+        ]);
+    }
+    if squeeze {
+        out.extend([
+            row("max N'F^d", "max NᵀF^d", "max_internal_force_d", Paper::None),
+            row("N'(F-F^d) rms", "Nᵀ(F − F^d) rms", "internal_force_error_rms", Paper::None),
+            row("N'(F-F^d) max", "Nᵀ(F − F^d) max", "internal_force_error_max", Paper::None),
+            row("N'(F-F^) rms", "Nᵀ(F − F̂) rms", "internal_force_prediction_error_rms", Paper::None),
+            row("N'(F-F^) max", "Nᵀ(F − F̂) max", "internal_force_prediction_error_max", Paper::None),
+        ]);
+    }
+    out
+}
+
+/// Whether a run has the friction rows (a plant with a friction law) and the
+/// squeeze rows (a controller with F^d), from its figures.
+pub fn sections(max_friction_ratio: [f64; 2], internal_force_error_rms: f64) -> (bool, bool) {
+    (max_friction_ratio.iter().any(|r| !r.is_nan()), internal_force_error_rms.is_finite())
+}
+
+/// A row's value as the table shows it: 4 significant digits, "-" when not
+/// finite; the `held` row as "yes" or "dropped at T s".
+pub fn value_text(r: &Row, value: f64) -> String {
+    if r.figure.name == "dropped_at" {
+        return if value.is_nan() { "yes".into() } else { format!("dropped at {value:.4} s") };
+    }
+    num(value)
+}
+
+/// A number for a table: 4 significant digits, or "-" when not finite; a value
+/// that rounds to zero prints without its sign (`0.000e0`, never `-0.000e0`).
 pub fn num(x: f64) -> String {
     if x.is_finite() {
-        format!("{x:.3e}")
+        sci(x)
     } else {
         "-".into()
     }
 }
 
-/// The table of one run's summary.
-pub fn render(s: &Summary) -> String {
-    let p = PAPER_MAX_ABS_ERROR;
-    let rows: [(&str, &str, String); 9] = [
-        ("max |e_x|", "max_abs_error_x", num(p[0])),
-        ("max |e_y|", "max_abs_error_y", num(p[1])),
-        ("max |e_theta|", "max_abs_error_theta", num(p[2])),
-        ("final |e_x|", "final_abs_error_x", "0 (no steady-state error)".into()),
-        ("final |e_y|", "final_abs_error_y", "0".into()),
-        ("final |e_theta|", "final_abs_error_theta", "0".into()),
-        ("min f1", "min_normal_force_f1", String::new()),
-        ("min f2", "min_normal_force_f2", String::new()),
-        ("max |tau|", "max_abs_torque", String::new()),
-    ];
-    let mut out = format!("{:<16} {:<4} {:>11}   {}\n", "", "unit", "this run", "paper");
-    for (label, name, paper) in rows {
-        let unit = figure(name).map_or("?", |f| f.unit);
-        out.push_str(&format!("{label:<16} {unit:<4} {:>11}   {paper}\n", num(value(s, name))));
+/// A finite number in the tables' scientific form (`7.059e-3`, 4 significant
+/// digits); zero without a sign.
+pub fn sci(x: f64) -> String {
+    let s = format!("{x:.3e}");
+    match s.strip_prefix('-') {
+        Some(rest) if rest.starts_with("0.000e") => rest.to_string(),
+        _ => s,
     }
-    // a plant with a friction law: how near the cones the contacts came, how far they slid
-    if s.max_friction_ratio.iter().any(|r| !r.is_nan()) {
-        let friction = [
-            ("max |l1|/(mu f1)", "max_friction_ratio1"),
-            ("max |l2|/(mu f2)", "max_friction_ratio2"),
-            ("max cone ratio 1", "max_cone_ratio1"),
-            ("max cone ratio 2", "max_cone_ratio2"),
-            ("max slip 1", "max_slip1"),
-            ("max slip 2", "max_slip2"),
-        ];
-        for (label, name) in friction {
-            let unit = figure(name).map_or("?", |f| f.unit);
-            out.push_str(&format!("{label:<16} {unit:<4} {:>11}\n", num(value(s, name))));
-        }
-        let held = match s.dropped_at {
-            Some(t) => format!("dropped at {t:.4} s"),
-            None => "yes".into(),
+}
+
+/// The table of one run's summary; the paper's column when the run is the
+/// paper's experiment (`paper_scenario`, [`super::is_paper_scenario`]), else a note.
+pub fn render(s: &Summary, paper_scenario: bool) -> String {
+    let f = RunFigures { summary: s, steps: s.steps };
+    let (friction, squeeze) = sections(s.max_friction_ratio, s.internal_force_error_rms);
+    let head = if paper_scenario { "paper" } else { "paper: not compared (another scenario than the paper's)" };
+    let mut out = format!("{:<16} {:<4} {:>11}   {head}\n", "", "unit", "this run");
+    for r in rows(friction, squeeze) {
+        let v = (r.figure.value)(&f).as_f64();
+        let paper = match r.paper {
+            Paper::Value(p) if paper_scenario => num(p),
+            Paper::Text(t) if paper_scenario => t.to_string(),
+            _ => String::new(),
         };
-        out.push_str(&format!("{:<16} {:<4} {:>11}\n", "held", "", held));
-    }
-    // a controller with F^d: the internal force it asked for against the one delivered
-    if s.internal_force_error_rms.is_finite() {
-        let squeeze = [
-            ("max N'F^d", "max_internal_force_d"),
-            ("N'(F-F^d) rms", "internal_force_error_rms"),
-            ("N'(F-F^d) max", "internal_force_error_max"),
-            ("N'(F-F^) rms", "internal_force_prediction_error_rms"),
-            ("N'(F-F^) max", "internal_force_prediction_error_max"),
-        ];
-        for (label, name) in squeeze {
-            let unit = figure(name).map_or("?", |f| f.unit);
-            out.push_str(&format!("{label:<16} {unit:<4} {:>11}\n", num(value(s, name))));
-        }
+        let unit = if r.figure.name == "dropped_at" { "" } else { r.figure.unit };
+        let line = format!("{:<16} {unit:<4} {:>11}   {paper}", r.label, value_text(&r, v));
+        out.push_str(line.trim_end());
+        out.push('\n');
     }
     if s.squeeze_infeasible_steps > 0 {
         out.push_str(&format!(
@@ -94,11 +149,28 @@ mod tests {
     use super::*;
 
     #[test]
-    fn every_row_is_a_figure_of_the_table() {
+    fn every_section_names_figures_of_the_table() {
+        // `row` panics on a name the figure table lacks
+        assert_eq!(rows(true, true).len(), 9 + 7 + 5);
         let mut s = Summary::start();
         s.max_friction_ratio = [0.5, 0.5];
         s.internal_force_error_rms = 1.0;
-        let text = render(&s);
-        assert!(!text.contains(" ? "), "a row names a figure the table lacks:\n{text}");
+        let text = render(&s, true);
+        assert!(text.contains("held") && text.contains("N'(F-F^d) rms"), "{text}");
+    }
+
+    #[test]
+    fn the_paper_column_only_for_the_papers_scenario() {
+        let s = Summary::start();
+        assert!(render(&s, true).contains("5.000e-3"));
+        let other = render(&s, false);
+        assert!(!other.contains("5.000e-3") && other.contains("not compared"), "{other}");
+    }
+
+    #[test]
+    fn zero_has_no_sign() {
+        assert_eq!(num(-0.0), "0.000e0");
+        assert_eq!(num(-1e-300), "-1.000e-300");
+        assert_eq!(num(-0.00001), "-1.000e-5");
     }
 }

@@ -150,12 +150,20 @@ pub const PALETTE: [RGBColor; 11] = [
 /// The palette index of black (desired values).
 pub const BLACK_INDEX: usize = 10;
 
+/// The values of a label, without the keys: `controller.kind=eq14, sim.dt=1e-4`
+/// and `kind=eq14, dt=1e-4` both give `eq14, 1e-4` (a compare names a variant
+/// by the key's last part, a sweep's cell by the whole key).
+pub fn label_values(label: &str) -> String {
+    label.split(", ").map(|part| part.split_once('=').map_or(part, |(_, v)| v)).collect::<Vec<_>>().join(", ")
+}
+
 /// The colour of a value (a compare variant's label, a sweep's grid cell):
-/// FNV-1a of its text into the ten colours, so the same value has the same
-/// colour in every figure, whatever the order of the variants.
-pub fn value_color(value: &str) -> usize {
+/// FNV-1a of its values' text ([`label_values`], keys left out) into the ten
+/// colours, so the same value has the same colour in every figure, whatever
+/// the order of the variants and however the key is spelled.
+pub fn value_color(label: &str) -> usize {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in value.as_bytes() {
+    for b in label_values(label).as_bytes() {
         h ^= u64::from(*b);
         h = h.wrapping_mul(0x0000_0100_0000_01b3);
     }
@@ -326,6 +334,13 @@ mod tests {
         assert!(dy.contains(&7.0));
         assert!(dy.iter().any(|v| v.is_nan()));
         assert!(dt.windows(2).all(|w| w[0] < w[1]));
+    }
+
+    #[test]
+    fn a_value_has_one_colour_however_its_key_is_spelled() {
+        assert_eq!(label_values("controller.kind=eq14, sim.dt=1e-4"), "eq14, 1e-4");
+        assert_eq!(value_color("controller.kind=eq14"), value_color("kind=eq14"));
+        assert_eq!(value_color("kind=eq14"), value_color("eq14"));
     }
 
     #[test]

@@ -88,7 +88,7 @@ fn page(d: &SweepData, figs: &[plot::Figure], rendered: &[plot::Rendered]) -> St
     s.push_str(&stats_section(d));
     s.push_str(&super::map::section(d));
     s.push_str(&failed_section(d));
-    s.push_str(&figures_section(figs, rendered, None));
+    s.push_str(&figures_section(figs, rendered, None, crate::html::WindowNote::Asked));
     let _ = write!(s, "<pre id=\"selftest-result\" hidden></pre>\n<script>\n{SCRIPT}</script>\n</body>\n</html>\n");
     s
 }
