@@ -29,7 +29,25 @@ struct Case {
     stdout_full: bool,
     /// A check of the case's folder afterwards (a folder left whole, an input unchanged).
     after: Option<AfterCheck>,
+    /// Every one of these appears in stdout.
+    stdout_names: &'static [&'static str],
+    /// None of these appears in stderr (a wrong hint, a misleading prefix).
+    not_names: &'static [&'static str],
 }
+
+/// The defaults of a case: exit 0, nothing named, nothing checked.
+const CASE: Case = Case {
+    class: 0,
+    what: "",
+    args: |_| Vec::new(),
+    code: 0,
+    names: &[],
+    absent: None,
+    stdout_full: false,
+    after: None,
+    stdout_names: &[],
+    not_names: &[],
+};
 
 fn args(a: &[&str]) -> Vec<String> {
     a.iter().map(|x| x.to_string()).collect()
@@ -142,7 +160,7 @@ const CASES: &[Case] = &[
         what: "a scenario file without end",
         args: |_| args(&["check", "/dev/zero"]),
         code: 2,
-        names: &["/dev/zero", "larger than"],
+        names: &["/dev/zero", "not a regular file"],
         absent: None,
         stdout_full: false,
         after: None,

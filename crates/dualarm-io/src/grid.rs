@@ -20,8 +20,8 @@ pub struct Vary {
 impl Vary {
     /// Parses `KEY=V1,V2,...`.
     pub fn parse(arg: &str) -> Result<Self, ConfigError> {
-        let bad = |message: &str| ConfigError::BadSet { arg: format!("(--vary) {arg}"), message: message.to_string() };
-        let (key, list) = arg.split_once('=').ok_or_else(|| bad("expected KEY=V1,V2,..."))?;
+        let bad = |message: &str| ConfigError::Argument(format!("--vary `{arg}`: {message}"));
+        let (key, list) = arg.split_once('=').ok_or_else(|| bad("expected KEY=V1,V2,... (e.g. --vary controller.kind=paper,eq14)"))?;
         crate::scenario::check_key(key.trim(), &format!("--vary {arg}"))?;
         let values: Vec<String> = split_top_level(list).into_iter().map(|v| v.trim().to_string()).collect();
         if values.iter().any(String::is_empty) {

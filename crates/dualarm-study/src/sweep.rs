@@ -232,7 +232,9 @@ pub fn run_row(source: &ScenarioSource, index: usize, settings: &[(String, Strin
 /// A sweep writes only into an empty folder or its own sweep's (one holding
 /// `sweep.json`): never over files it did not write.
 fn refuse_foreign_folder(dir: &Path) -> Result<(), StudyError> {
-    if dualarm_io::staged::in_use(dir) && !dir.join(sweep_folder::MANIFEST).is_file() {
+    // the lock file is the sweep's own (a held one is refused by the lock itself, a stale one is free)
+    let foreign = std::fs::read_dir(dir).map(|entries| entries.flatten().any(|e| e.file_name() != ".lock")).unwrap_or(false);
+    if foreign && !dir.join(sweep_folder::MANIFEST).is_file() {
         return Err(StudyError::invalid(format!(
             "{} holds files but no {}: it is not a sweep folder, and a sweep never writes over files it did not write; choose an empty or new folder",
             dir.display(),
