@@ -1,8 +1,10 @@
 //! A figure as plain data (panels of curves, scatters or bars) and its
-//! drawing with plotters, to PNG and to SVG, with the font shipped in the
-//! repository (no system font is needed). [`layout`] computes where every
-//! part goes (plot areas, legends outside them, ticks); [`draw`] draws that
-//! layout, so the tests can check the drawing's geometry.
+//! drawing: plotters draws it once, as SVG, and resvg rasterises that SVG to
+//! the PNG, both with the font shipped in the repository (no system font is
+//! needed), so the PNG and the SVG are the same figure (text shaped and
+//! kerned, lines antialiased). [`layout`] computes where every part goes
+//! (plot areas, legends outside them, ticks); [`draw`] draws that layout, so
+//! the tests can check the drawing's geometry.
 
 pub mod draw;
 pub mod layout;
@@ -14,7 +16,7 @@ use std::sync::OnceLock;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 
-use crate::{temp_name, write_atomic, ReportError};
+use crate::{write_atomic, ReportError};
 
 /// DejaVu Sans (its licence is beside it in `assets/`).
 static FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
@@ -181,26 +183,14 @@ pub struct Rendered {
     pub svg: String,
 }
 
-/// Draws `fig` into `dir/<stem>.png` and `dir/<stem>.svg` (each through a temporary file).
+/// Draws `fig` into `dir/<stem>.svg` and, rasterised from that SVG,
+/// `dir/<stem>.png` (each through a temporary file).
 pub fn render(fig: &Figure, dir: &Path) -> Result<Rendered, ReportError> {
     ensure_font()?;
     let geometry = layout::layout(fig);
     let size = (geometry.width, geometry.height);
     let png = dir.join(format!("{}.png", fig.stem));
     let svg_path = dir.join(format!("{}.svg", fig.stem));
-    let tmp = temp_name(&png);
-    let drawn = {
-        let root = BitMapBackend::new(&tmp, size).into_drawing_area();
-        draw::draw(&root, fig, &geometry).and_then(|()| root.present().map_err(describe))
-    };
-    if let Err(message) = drawn {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(ReportError::Plot { file: png, message });
-    }
-    std::fs::rename(&tmp, &png).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        ReportError::io(&png, e)
-    })?;
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
@@ -208,8 +198,40 @@ pub fn render(fig: &Figure, dir: &Path) -> Result<Rendered, ReportError> {
             .and_then(|()| root.present().map_err(describe))
             .map_err(|message| ReportError::Plot { file: svg_path.clone(), message })?;
     }
+    let bytes = rasterize(&svg).map_err(|message| ReportError::Plot { file: png.clone(), message })?;
+    write_atomic(&png, &bytes)?;
     write_atomic(&svg_path, svg.as_bytes())?;
     Ok(Rendered { png, svg_path, svg })
+}
+
+/// The shipped font as the only font resvg knows: every family the SVG
+/// names (plotters writes `sans-serif`) is drawn with it.
+struct ShippedFont;
+
+impl resvg::usvg::FontResolver for ShippedFont {
+    fn select_font(&self, _: &resvg::usvg::Font) -> Option<resvg::usvg::FontKey> {
+        Some(resvg::usvg::FontKey(0))
+    }
+
+    fn select_fallback(&self, _: char, _: &resvg::usvg::Font, _: &[resvg::usvg::FontKey]) -> Option<resvg::usvg::FontKey> {
+        None
+    }
+
+    fn load(&self, _: resvg::usvg::FontKey) -> Option<resvg::usvg::FontData> {
+        Some(resvg::usvg::FontData::new(FONT, 0))
+    }
+}
+
+/// The PNG of an SVG document, rendered by resvg with the shipped font.
+pub fn rasterize(svg: &str) -> Result<Vec<u8>, String> {
+    let resolvers = resvg::usvg::Resolvers { font: &ShippedFont, ..Default::default() };
+    let tree = resvg::usvg::Tree::from_str(svg, &resvg::usvg::Options::default(), &resolvers).map_err(|e| format!("the figure's SVG does not parse: {e}"))?;
+    let size = tree.size().to_int_size();
+    let mut pixmap =
+        resvg::tiny_skia::Pixmap::new(size.width(), size.height()).ok_or_else(|| format!("no {}×{} pixel image can be made", size.width(), size.height()))?;
+    pixmap.fill(resvg::tiny_skia::Color::WHITE);
+    resvg::render(&tree, resvg::tiny_skia::Transform::default(), &mut pixmap.as_mut());
+    pixmap.encode_png().map_err(|e| format!("PNG encoding: {e}"))
 }
 
 /// Registers the shipped font as plotters' "sans-serif" (once per process).
@@ -223,21 +245,11 @@ pub(crate) fn ensure_font() -> Result<(), ReportError> {
     }
 }
 
-/// A drawing error as a sentence: the operating system's or the encoder's
-/// message (plotters' own Display of the PNG backend's error is Rust Debug text).
+/// A drawing error as a sentence (plotters' own Display of a backend error is Rust Debug text).
 fn describe<E: std::error::Error + Send + Sync + 'static>(e: DrawingAreaErrorKind<E>) -> String {
     use plotters_backend::DrawingErrorKind;
-    use plotters_bitmap::BitMapBackendError;
     match e {
-        DrawingAreaErrorKind::BackendError(DrawingErrorKind::DrawingError(inner)) => {
-            let inner: &(dyn std::error::Error + 'static) = &inner;
-            match inner.downcast_ref::<BitMapBackendError>() {
-                Some(BitMapBackendError::IOError(io)) => io.to_string(),
-                Some(BitMapBackendError::ImageError(image)) => image.to_string(),
-                Some(BitMapBackendError::InvalidBuffer) => "invalid pixel buffer".into(),
-                None => inner.to_string(),
-            }
-        }
+        DrawingAreaErrorKind::BackendError(DrawingErrorKind::DrawingError(inner)) => inner.to_string(),
         DrawingAreaErrorKind::BackendError(DrawingErrorKind::FontError(font)) => format!("font: {font}"),
         other => other.to_string(),
     }
