@@ -179,14 +179,15 @@ fn a_second_sweep_into_a_locked_folder_is_refused() {
     let dir = scratch("sweep_lock");
     let out = dir.join("sw");
     std::fs::create_dir_all(&out).unwrap();
-    // a live process (this test) holds the folder
-    std::fs::write(out.join(".lock"), format!("{}\n", std::process::id())).unwrap();
+    // a live process (this test) holds the folder's lock
+    let held = dualarm_io::staged::Lock::acquire(&out).unwrap();
     let args = ["sweep", "--grid", "model.deviation=0,0.3", "--set", "sim.duration=0.05", "--no-plots", "--out", s(&out)];
     let o = dualarm(&args);
     assert_eq!(o.code, 2);
     assert!(o.stderr.contains(&format!("process {}", std::process::id())), "{}", o.stderr);
     assert!(!out.join("journal.csv").exists(), "the refused sweep ran nothing");
-    // a lock left by a process that is gone is taken over, and released at the end
+    drop(held);
+    // a lock file left by a process that is gone is taken over, and released at the end
     std::fs::write(out.join(".lock"), "4294967294\n").unwrap();
     let o = dualarm(&args);
     assert_eq!(o.code, 0, "{}", o.stderr);

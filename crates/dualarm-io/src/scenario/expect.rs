@@ -139,6 +139,10 @@ fn names_of(path: &KeyPath, reference: &Value) -> Option<String> {
     path.insert(&mut trial, Value::String(probe.into())).ok()?;
     let message = trial.try_into::<Scenario>().err()?.message().trim().to_string();
     let list = message.rsplit_once("expected ").map(|(_, l)| l)?;
+    // an enumeration lists its names quoted; a number or a free string names its Rust type (`u64`)
+    if !list.contains('`') && !list.contains('"') {
+        return None;
+    }
     let list = list.strip_prefix("one of ").unwrap_or(list);
     // serde lists two names as "`a` or `b`", more as "`a`, `b`, `c`"
     Some(list.replace("` or `", "`, `").replace('`', ""))
@@ -159,6 +163,8 @@ mod tests {
         assert_eq!(m, "expected one of: positive, negative");
         let m = words("controller.kind", Value::String("pid".into()), "unknown variant `pid`, expected one of ...");
         assert_eq!(m, "unknown value; expected one of: paper, paper-no-nn, eq14, computed-torque, passive");
+        let m = words("sim.seed", Value::Float(-0.0), "invalid type: floating point `-0`, expected u64");
+        assert!(!m.contains("u64"), "{m}");
         let m = words("controller.squeeze", Value::Boolean(true), "invalid type: boolean `true`, expected ...");
         assert!(m.contains("\"auto-forces\"") && m.contains("internal force"), "{m}");
     }
