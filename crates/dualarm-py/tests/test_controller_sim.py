@@ -91,7 +91,7 @@ def test_controller_state_is_settable_and_checked():
     assert not np.array_equal(tau_w6, tau_w0)
     c.sigma0_hat = [2.0, 0.1]
     assert np.array_equal(c.sigma0_hat, [2.0, 0.1])
-    with pytest.raises(dualarm.ScenarioError, match="302 values"):
+    with pytest.raises(ValueError, match="302 values"):
         c.state = [0.0] * 3
     with pytest.raises(ValueError, match="q: expected 6 values"):
         c.step(0.0, [0.0] * 5, *args[2:])

@@ -58,6 +58,8 @@ def test_scenario_from_toml(text):
 
 
 CONTROLLER = dualarm.Controller(dualarm.Scenario().set("controller.rate", 1000))
+_OBS = dualarm.Sim(dualarm.Scenario().set("controller.rate", 1000)).reset()
+START = (_OBS["q"], _OBS["qdot"], _OBS["z"], _OBS["zdot"])
 
 
 @SETTINGS
@@ -68,8 +70,10 @@ def test_controller_inputs(t, q, qd, z, zd, state, sigma):
     call(c.step, t, q, qd, z, zd)
     call(setattr, c, "state", state)
     call(setattr, c, "sigma0_hat", sigma)
-    out = c.step(0.0, np.zeros(6), np.zeros(6), np.array([0.0, 0.5, 0.0]), np.zeros(3))
-    assert all(math.isfinite(v) or math.isnan(v) for v in out)
+    # whatever was refused, the controller still steps from the start state
+    c.reset()
+    out = c.step(0.0, *START)
+    assert all(math.isfinite(v) for v in out)
 
 
 SIM = dualarm.Sim(dualarm.Scenario().set("controller.rate", 1000).set("sim.duration", 0.01))

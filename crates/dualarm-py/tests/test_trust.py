@@ -29,13 +29,22 @@ def test_a_value_nested_30000_deep_is_refused():
         dualarm.Scenario().set("sim.initial_offset", deep_list)
 
 
+def start(scenario):
+    """The measured state at t = 0 (q, qdot, z, zdot)."""
+    obs = dualarm.Sim(scenario).reset()
+    return obs["q"], obs["qdot"], obs["z"], obs["zdot"]
+
+
 def test_controller_refuses_non_finite_inputs_naming_them():
-    c = dualarm.Controller(dualarm.Scenario().set("controller.rate", 1000))
-    q, z = np.zeros(6), np.zeros(3)
-    with pytest.raises(ValueError, match="t = nan"):
-        c.step(float("nan"), q, q, z, z)
+    s = dualarm.Scenario().set("controller.rate", 1000)
+    c = dualarm.Controller(s)
+    q, qd, z, zd = start(s)
+    with pytest.raises(ValueError, match="t = NaN"):
+        c.step(float("nan"), q, qd, z, zd)
+    bad = q.copy()
+    bad[2] = float("inf")
     with pytest.raises(ValueError, match=r"q\[2\] = inf"):
-        c.step(0.0, [0, 0, float("inf"), 0, 0, 0], q, z, z)
+        c.step(0.0, bad, qd, z, zd)
     state = c.state.copy()
     state[3] = float("nan")
     with pytest.raises(ValueError, match="state"):
@@ -68,10 +77,10 @@ def test_empty_columns_are_refused():
 
 
 def test_out_of_the_wrong_dtype_names_it():
-    c = dualarm.Controller(dualarm.Scenario().set("controller.rate", 1000))
-    q, z = np.zeros(6), np.zeros(3)
+    s = dualarm.Scenario().set("controller.rate", 1000)
+    c = dualarm.Controller(s)
     with pytest.raises(ValueError, match="float64.*float32"):
-        c.step(0.0, q, q, z, z, out=np.zeros(6, dtype=np.float32))
+        c.step(0.0, *start(s), out=np.zeros(6, dtype=np.float32))
 
 
 def test_ctrl_c_stops_a_run_within_0_2_s():
