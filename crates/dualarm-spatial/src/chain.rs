@@ -32,11 +32,15 @@ pub struct UrdfOptions {
     pub gravity: Vector3<f64>,
     /// The base link's placement in the world frame; default identity.
     pub base_placement: Se3,
+    /// Moving joints held at a fixed position (rad or m), by name: each is
+    /// treated as a fixed joint at that position, so what it carries (a
+    /// gripper's fingers) joins the body it hangs from. Default none.
+    pub locked: Vec<(String, f64)>,
 }
 
 impl Default for UrdfOptions {
     fn default() -> Self {
-        Self { base: None, tip: None, gravity: Vector3::new(0.0, 0.0, -9.81), base_placement: Se3::identity() }
+        Self { base: None, tip: None, gravity: Vector3::new(0.0, 0.0, -9.81), base_placement: Se3::identity(), locked: Vec::new() }
     }
 }
 
@@ -44,6 +48,12 @@ impl UrdfOptions {
     /// The chain from `base` to `tip` (either `None` for the default).
     pub fn chain(base: Option<&str>, tip: Option<&str>) -> Self {
         Self { base: base.map(str::to_string), tip: tip.map(str::to_string), ..Self::default() }
+    }
+
+    /// The same options with joint `name` locked at `value` (rad or m).
+    pub fn lock(mut self, name: &str, value: f64) -> Self {
+        self.locked.push((name.to_string(), value));
+        self
     }
 }
 
@@ -230,7 +240,48 @@ impl<'a> Tree<'a> {
     }
 }
 
+/// `robot` with each joint of `locked` turned into a fixed joint at its
+/// position: `origin · exp(S q)` (the position checked against its limits).
+fn lock_joints(robot: &RawRobot, file: &str, locked: &[(String, f64)]) -> Result<RawRobot, UrdfError> {
+    let mut out = robot.clone();
+    for (name, value) in locked {
+        let robot_el = format!("<robot name=\"{}\">", robot.name);
+        let err = |element: &str, message: String| UrdfError { file: file.to_string(), element: element.to_string(), message };
+        let Some(joint) = out.joints.iter_mut().find(|j| &j.name == name) else {
+            return Err(err(&robot_el, format!("no joint named \"{name}\" (a joint asked to be locked)")));
+        };
+        let axis = joint.axis.try_normalize(0.0).unwrap_or(joint.axis);
+        let motion = match joint.kind {
+            RawKind::Revolute | RawKind::Continuous => {
+                let (s, c) = value.sin_cos();
+                let k = crate::se3::skew(&axis);
+                Se3::new(nalgebra::Matrix3::identity() + k * s + k * k * (1.0 - c), Vector3::zeros())
+            }
+            RawKind::Prismatic => Se3::from_translation(axis * *value),
+            _ => return Err(err(&joint.element, format!("cannot be locked: it is a {:?} joint (expected revolute, continuous or prismatic)", joint.kind).to_lowercase())),
+        };
+        if let (Some(l), false) = (&joint.limit, joint.kind == RawKind::Continuous) {
+            if !(value.is_finite() && *value >= l.lower && *value <= l.upper) {
+                return Err(err(&joint.element, format!("locked at {value}: expected a position within its limits [{}, {}]", l.lower, l.upper)));
+            }
+        } else if !value.is_finite() {
+            return Err(err(&joint.element, format!("locked at {value}: expected a finite position")));
+        }
+        joint.origin = joint.origin.compose(&motion);
+        joint.kind = RawKind::Fixed;
+        joint.mimic = false;
+    }
+    Ok(out)
+}
+
 fn build(robot: &RawRobot, file: &str, options: &UrdfOptions) -> Result<Model, UrdfError> {
+    let locked;
+    let robot = if options.locked.is_empty() {
+        robot
+    } else {
+        locked = lock_joints(robot, file, &options.locked)?;
+        &locked
+    };
     let tree = Tree::new(robot, file)?;
     let base = match &options.base {
         Some(b) => tree.link(b, "base")?,
