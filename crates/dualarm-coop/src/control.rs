@@ -50,11 +50,12 @@ use crate::so3;
 pub struct Gains {
     /// λ of `Λ = λ 1`, 1/s (the paper's Λ; typical 10–50).
     pub lambda: f64,
-    /// `K_s = k_s 1`, N m s/rad (typical 10–100).
+    /// `K_s = k_s 1`, N m s/rad (typical 5–20; with a Panda's light wrist,
+    /// k_s = 50 makes the loop too stiff for RK4 at 2 ms, docs/spatial-cooperation.md).
     pub k_s: f64,
     /// Posture stiffness k_p, N m/rad (typical 10).
     pub posture_kp: f64,
-    /// Posture damping k_d, N m s/rad (typical 2√k_p).
+    /// Posture damping k_d, N m s/rad (typical 2).
     pub posture_kd: f64,
     /// The squeeze `s_int` along the line between the grasps, N (≥ 0).
     pub squeeze: f64,
@@ -62,7 +63,7 @@ pub struct Gains {
 
 impl Default for Gains {
     fn default() -> Self {
-        Self { lambda: 20.0, k_s: 50.0, posture_kp: 10.0, posture_kd: 6.0, squeeze: 0.0 }
+        Self { lambda: 20.0, k_s: 10.0, posture_kp: 10.0, posture_kd: 2.0, squeeze: 0.0 }
     }
 }
 
