@@ -66,13 +66,17 @@ pub fn with_tip_frame(model: &Model, name: &str, placement: Se3, field: &str) ->
 impl CoopModel {
     /// Validates and assembles the model. Each grasp frame must sit on its
     /// arm's last body (a grasp frame on an earlier body would leave the
-    /// joints after it free); at most [`MAX_JOINTS`] joints per arm; the
+    /// joints after it free); 6 to [`MAX_JOINTS`] joints per arm; the
     /// object's parameters physically consistent.
     pub fn new(arms: [Model; 2], grasp_frames: [usize; 2], object: Params, grasps: [Se3; 2], gravity: Vector3<f64>) -> Result<Self, ParamError> {
         for (i, arm) in arms.iter().enumerate() {
             let key = ["arms.left", "arms.right"][i];
-            if arm.nv() == 0 || arm.nv() > MAX_JOINTS {
-                return Err(ParamError::new(format!("{key}.urdf"), format!("a chain of {} joints", arm.nv()), format!("1 to {MAX_JOINTS} joints")));
+            if arm.nv() < 6 || arm.nv() > MAX_JOINTS {
+                return Err(ParamError::new(
+                    format!("{key}.urdf"),
+                    format!("a chain of {} joints", arm.nv()),
+                    format!("6 to {MAX_JOINTS} joints (a rigid grasp constrains all 6 directions)"),
+                ));
             }
             let frame = arm.frames().get(grasp_frames[i]).ok_or_else(|| ParamError::new(format!("{key}.grasp_frame"), grasp_frames[i], "a frame of the arm"))?;
             if frame.parent != Some(arm.nv() - 1) {
