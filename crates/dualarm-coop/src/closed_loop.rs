@@ -88,7 +88,8 @@ impl CoopLoop {
 
     /// Evaluates plant and controller at `(t, x)` (fills [`CoopLoop::plant`] and [`CoopLoop::control`]).
     pub fn evaluate(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), SimError> {
-        let mut sys = Driven { chain: &self.chain, data: &mut self.data, controller: self.controller.as_mut(), plant: &mut self.plant, control: &mut self.control };
+        let mut sys =
+            Driven { chain: &self.chain, data: &mut self.data, controller: self.controller.as_mut(), plant: &mut self.plant, control: &mut self.control };
         sys.derivative(t, x, dxdt)
     }
 
@@ -96,7 +97,8 @@ impl CoopLoop {
     /// new state (position m, rotation rad), before projection when it is off.
     /// [`CoopLoop::plant`] and [`CoopLoop::control`] then describe `(t, x(t))`.
     pub fn step(&mut self, t: f64, x: &mut [f64], dt: f64) -> Result<Vector6<f64>, SimError> {
-        let mut sys = Driven { chain: &self.chain, data: &mut self.data, controller: self.controller.as_mut(), plant: &mut self.plant, control: &mut self.control };
+        let mut sys =
+            Driven { chain: &self.chain, data: &mut self.data, controller: self.controller.as_mut(), plant: &mut self.plant, control: &mut self.control };
         let mut observed = Snapshot { plant: ChainOutputs::default(), control: ControlOutputs::default() };
         self.rk4.step_observed(&mut sys, t, x, dt, &mut observed)?;
         self.plant = observed.plant;

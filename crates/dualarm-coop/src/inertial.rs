@@ -99,10 +99,21 @@ pub fn log_cholesky_from_params(p: &Params) -> Option<Params> {
     let l = rev.cholesky()?.l();
     let u = Matrix4::from_fn(|r, c| l[(3 - r, 3 - c)]);
     let ea = u[(3, 3)];
-    if !(ea > 0.0) {
+    if ea.is_nan() || ea <= 0.0 {
         return None;
     }
-    Some([ea.ln(), (u[(0, 0)] / ea).ln(), (u[(1, 1)] / ea).ln(), (u[(2, 2)] / ea).ln(), u[(0, 1)] / ea, u[(1, 2)] / ea, u[(0, 2)] / ea, u[(0, 3)] / ea, u[(1, 3)] / ea, u[(2, 3)] / ea])
+    Some([
+        ea.ln(),
+        (u[(0, 0)] / ea).ln(),
+        (u[(1, 1)] / ea).ln(),
+        (u[(2, 2)] / ea).ln(),
+        u[(0, 1)] / ea,
+        u[(1, 2)] / ea,
+        u[(0, 2)] / ea,
+        u[(0, 3)] / ea,
+        u[(1, 3)] / ea,
+        u[(2, 3)] / ea,
+    ])
 }
 
 /// The ten parameters of a uniform box of `mass` (kg) and edge lengths

@@ -78,7 +78,8 @@ impl CoopModel {
                     format!("6 to {MAX_JOINTS} joints (a rigid grasp constrains all 6 directions)"),
                 ));
             }
-            let frame = arm.frames().get(grasp_frames[i]).ok_or_else(|| ParamError::new(format!("{key}.grasp_frame"), grasp_frames[i], "a frame of the arm"))?;
+            let frame =
+                arm.frames().get(grasp_frames[i]).ok_or_else(|| ParamError::new(format!("{key}.grasp_frame"), grasp_frames[i], "a frame of the arm"))?;
             if frame.parent != Some(arm.nv() - 1) {
                 let on = match frame.parent {
                     Some(j) => format!("on the body of joint {} ({})", arm.joints()[j].name, arm.joints()[j].body_name),
@@ -95,7 +96,11 @@ impl CoopModel {
             }
         }
         if !object.iter().all(|x| x.is_finite()) || object[0] <= 0.0 || consistency_margin(&object) < 0.0 {
-            return Err(ParamError::new("object", format!("{object:?}"), "a positive mass and a physically consistent inertia (positive semidefinite pseudo-inertia)"));
+            return Err(ParamError::new(
+                "object",
+                format!("{object:?}"),
+                "a positive mass and a physically consistent inertia (positive semidefinite pseudo-inertia)",
+            ));
         }
         Ok(Self { arms, grasp_frames, object, grasps, gravity })
     }

@@ -111,4 +111,3 @@ pub fn start_state(model: &CoopModel, pose: &Se3, seeds: [&[f64]; 2]) -> Result<
     q.resize(2 * n, 0.0);
     Ok(q)
 }
-

@@ -68,7 +68,11 @@ impl SpatialQuintic {
         } else {
             let s = t / big_t;
             let (s2, s3) = (s * s, s * s * s);
-            (10.0 * s3 - 15.0 * s3 * s + 6.0 * s3 * s2, (30.0 * s2 - 60.0 * s3 + 30.0 * s2 * s2) / big_t, (60.0 * s - 180.0 * s2 + 120.0 * s3) / (big_t * big_t))
+            (
+                10.0 * s3 - 15.0 * s3 * s + 6.0 * s3 * s2,
+                (30.0 * s2 - 60.0 * s3 + 30.0 * s2 * s2) / big_t,
+                (60.0 * s - 180.0 * s2 + 120.0 * s3) / (big_t * big_t),
+            )
         };
         let dp = self.end.translation - self.start.translation;
         let rotation = if sigma == 1.0 { self.end.rotation } else { self.start.rotation * so3::exp(&(self.axis * sigma)) };

@@ -60,7 +60,10 @@ fn in_the_plane_the_grasp_matrix_is_the_papers_e_and_its_pseudo_inverse_e_plus()
         let planar = Grasp::new(half, [y1, y2], [0.0, std::f64::consts::PI]);
         let sc = SinCos::of(theta);
         let r2 = planar.contact_offset(0, sc);
-        let r = [Vector3::new(r2.x, r2.y, 0.0), { let b = planar.contact_offset(1, sc); Vector3::new(b.x, b.y, 0.0) }];
+        let r = [Vector3::new(r2.x, r2.y, 0.0), {
+            let b = planar.contact_offset(1, sc);
+            Vector3::new(b.x, b.y, 0.0)
+        }];
         let (p, t) = (planar_rows(), planar_to_spatial(theta));
         let e = p * grasp_matrix(&r) * t;
         let e_paper = planar.grasp_matrix(sc);

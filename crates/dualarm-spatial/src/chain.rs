@@ -258,7 +258,12 @@ fn lock_joints(robot: &RawRobot, file: &str, locked: &[(String, f64)]) -> Result
                 Se3::new(nalgebra::Matrix3::identity() + k * s + k * k * (1.0 - c), Vector3::zeros())
             }
             RawKind::Prismatic => Se3::from_translation(axis * *value),
-            _ => return Err(err(&joint.element, format!("cannot be locked: it is a {:?} joint (expected revolute, continuous or prismatic)", joint.kind).to_lowercase())),
+            _ => {
+                return Err(err(
+                    &joint.element,
+                    format!("cannot be locked: it is a {:?} joint (expected revolute, continuous or prismatic)", joint.kind).to_lowercase(),
+                ))
+            }
         };
         if let (Some(l), false) = (&joint.limit, joint.kind == RawKind::Continuous) {
             if !(value.is_finite() && *value >= l.lower && *value <= l.upper) {
