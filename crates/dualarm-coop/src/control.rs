@@ -16,9 +16,11 @@
 //!   ([`crate::grasp`]); joint references through the least-norm inverse
 //!   `J_i⁺ = J_iᵀ (J_i J_iᵀ)⁻¹`: `q̇_r = J_i⁺ ν_ri`, `q̈_r = J_i⁺ (a_ri − J̇_i q̇_i)`;
 //! * `ξ_i = q̇_r − J_i⁺ J_i q̇_i = J_i⁺ W_i s` (the paper's `A s`);
-//! * `f0_i = M_i(q) q̈_r + C_i(q, q̇) q̇ + g_i(q)` from the nominal model
-//!   (RNEA's bias at the measured q̇: the computed-torque form of the paper's
-//!   `H A a + (H Ȧ + C A) v + G`; the Slotine–Li `C q̇_r` is not written yet);
+//! * `f0_i = M_i(q) q̈_r + C_i(q, q̇) q̇_r + g_i(q)` from the nominal model,
+//!   the paper's `H A a + (H Ȧ + C A) v + G` with the Slotine–Li C
+//!   (`Ṁ − 2C` skew, `dualarm_spatial::coriolis_times`) and
+//!   `q̇_r = q̇ + ξ_i` (the reference's null-space part is the measured one,
+//!   so `ξ` has none): `f0 = M q̈_r + (C q̇ + g) + C ξ`;
 //! * `F^d = G⁺ Y(R, ν, a_r) π̂ + (s_int d̂, 0, −s_int d̂, 0)`: the object's
 //!   wrench at the reference acceleration from its model, distributed by the
 //!   grasp matrix's pseudo-inverse, plus a squeeze `s_int` (N) along the
@@ -34,7 +36,7 @@
 //! path and each grasp applies its `F^d_i` exactly (the check of
 //! tests/coop_tracking.rs).
 
-use dualarm_spatial::{Data, Se3};
+use dualarm_spatial::{coriolis_times, Data, Se3};
 use nalgebra::{Cholesky, Const, Vector3, Vector6};
 
 use crate::arm::{dynamics, frame_kinematics, jacobian_dot_times};
@@ -154,7 +156,11 @@ impl CoopController {
             let xi = j.transpose() * jjt.solve(&(nu_ri - kin[i].twist));
             let qi = crate::dense::joint_vec(q[i]);
             let vi = crate::dense::joint_vec(v[i]);
+            let c_xi = coriolis_times(&model.arms[i], &mut self.data[i], q[i], v[i], &xi.as_slice()[..model.nv(i)]);
             let mut t = dyns[i].mass * q_ddot_r + dyns[i].bias + j.transpose() * wrench_d[i] + xi * g.k_s;
+            for k in 0..model.nv(i) {
+                t[k] += c_xi[k];
+            }
             // the posture through Nᵀ = 1 − Jᵀ Λ J M⁻¹ (module docs)
             let post = (self.posture[i] - qi) * g.posture_kp - vi * g.posture_kd;
             if let Some(chol) = Chol::new(dyns[i].mass) {

@@ -21,6 +21,7 @@
 //! | [`frame_jacobian_time_variation_times_v`] | `J̇(q, q̇) q̇` | §8.2 |
 //! | [`rnea`], [`nonlinear_effects`], [`gravity`] | `τ = M q̈ + C q̇ + g` | Table 5.1 |
 //! | [`crba`] | `M(q)` | Table 6.2 |
+//! | [`coriolis_times`] | `C(q, q̇) y`, `Ṁ − 2C` skew | Niemeyer, Slotine 1991 |
 //! | [`aba`] | `q̈ = M⁻¹ (τ − C q̇ − g)` | Table 7.1 |
 //! | [`joint_torque_regressor`], [`body_regressor`] | `τ = Y π` | Atkeson et al. 1986 |
 //!
@@ -47,6 +48,7 @@
 
 pub mod aba;
 pub mod chain;
+pub mod coriolis;
 pub mod crba;
 pub mod data;
 pub mod energy;
@@ -66,6 +68,7 @@ pub mod urdf;
 
 pub use aba::aba;
 pub use chain::UrdfOptions;
+pub use coriolis::coriolis_times;
 pub use crba::crba;
 pub use data::Data;
 pub use energy::{kinetic_energy, potential_energy};

@@ -260,3 +260,45 @@ fn passive_arm_conserves_energy_at_rk4_order_four() {
         assert!((12.0..20.0).contains(&ratio), "energy drift {drifts:?}: ratio {ratio} when dt halves (order 4: 16)");
     }
 }
+
+#[test]
+fn coriolis_times_the_velocity_is_rneas_bias_without_gravity() {
+    let model = synthetic(N, 1);
+    let mut data = Data::new(&model);
+    let mut rng = Rng(41);
+    for _ in 0..100 {
+        let (q, v, _) = state(&mut rng);
+        let c = coriolis_times(&model, &mut data, &q, &v, &v).clone();
+        let g = gravity(&model, &mut data, &q).clone();
+        let h = nonlinear_effects(&model, &mut data, &q, &v).clone();
+        let sum = c + g;
+        assert!(rel(sum.as_slice(), h.as_slice()) < 1e-13, "{sum} vs {h}");
+    }
+}
+
+#[test]
+fn mass_matrix_rate_minus_twice_coriolis_is_skew_symmetric() {
+    let model = synthetic(N, 1);
+    let mut data = Data::new(&model);
+    let mut rng = Rng(42);
+    for _ in 0..50 {
+        let (q, v, _) = state(&mut rng);
+        // Ṁ = dM/dq · q̇ by central differences along q̇
+        let eps = 1e-6;
+        let shifted = |s: f64| q.iter().zip(&v).map(|(a, b)| a + s * b).collect::<Vec<f64>>();
+        let m_plus = crba(&model, &mut data, &shifted(eps)).clone();
+        let m_minus = crba(&model, &mut data, &shifted(-eps)).clone();
+        let m_dot = (m_plus - m_minus) / (2.0 * eps);
+        let mut c = DMatrix::zeros(N, N);
+        for k in 0..N {
+            let e: Vec<f64> = (0..N).map(|j| if j == k { 1.0 } else { 0.0 }).collect();
+            c.set_column(k, coriolis_times(&model, &mut data, &q, &v, &e));
+        }
+        let n = &m_dot - &c * 2.0;
+        let scale = m_dot.abs().max().max(c.abs().max());
+        assert!((&n + n.transpose()).abs().max() < 1e-8 * scale, "Ṁ − 2C + (Ṁ − 2C)ᵀ = {}", &n + n.transpose());
+        // and C is linear in y: C(q, v) v from the columns
+        let cv = &c * DVector::from_column_slice(&v);
+        assert!(rel(cv.as_slice(), coriolis_times(&model, &mut data, &q, &v, &v).as_slice()) < 1e-13);
+    }
+}
