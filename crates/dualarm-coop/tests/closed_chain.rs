@@ -100,3 +100,41 @@ fn torques_that_hold_the_box_still_give_no_motion_and_their_wrenches() {
     assert!(qdd < 1e-9, "{dx:?}");
     assert!(dw < 1e-9, "{:?} vs {w:?}", out.wrench);
 }
+
+#[test]
+fn carrying_the_box_on_either_arm_gives_the_same_dynamics() {
+    // arm 1's wrench comes from the box's Newton–Euler equation, arm 2's from
+    // the closure's multiplier: with the arms swapped the roles swap
+    let (model, chain, mut x) = support::chain();
+    let swapped_model = dualarm_coop::CoopModel::new(
+        [model.arms[1].clone(), model.arms[0].clone()],
+        [model.grasp_frames[1], model.grasp_frames[0]],
+        model.object,
+        [model.grasps[1], model.grasps[0]],
+        model.gravity,
+    )
+    .unwrap();
+    let swapped = dualarm_coop::ClosedChain::new(&swapped_model).unwrap();
+    let [n1, n2] = chain.nv();
+    let nq = n1 + n2;
+    // some motion of arm 1 (arm 2's follows from the closure's projection) and some torque
+    for k in 0..n1 {
+        x[nq + k] = 0.3 * (k as f64 - 3.0) / 3.0;
+    }
+    let mut data = chain.data();
+    chain.project(&mut data, &mut x, 1e-14, 3).unwrap();
+    let swap = |z: &[f64], a: usize, b: usize| [&z[a..a + b], &z[..a], &z[a + b + a..], &z[a + b..a + b + a]].concat();
+    let y = swap(&x, n1, n2);
+    let tau = [JointVec::from_fn(|k, _| if k < n1 { 2.0 - k as f64 * 0.5 } else { 0.0 }), JointVec::from_fn(|k, _| if k < n2 { 0.1 * k as f64 } else { 0.0 })];
+    let (mut dx, mut dy) = (vec![0.0; 2 * nq], vec![0.0; 2 * nq]);
+    let (mut out, mut sout) = (Default::default(), Default::default());
+    chain.derivative(&mut data, &x, &tau, &mut dx, &mut out).unwrap();
+    let mut sdata = swapped.data();
+    swapped.derivative(&mut sdata, &y, &[tau[1], tau[0]], &mut dy, &mut sout).unwrap();
+    let dy_back = swap(&dy, n2, n1);
+    let dq = dx.iter().zip(&dy_back).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    let dw = (out.wrench[0] - sout.wrench[1]).norm().max((out.wrench[1] - sout.wrench[0]).norm());
+    println!("box on arm 1 vs on arm 2: |Δẋ|∞ {dq:.2e}, |Δw| {dw:.2e} N");
+    assert!(x[nq + n1..].iter().any(|v| v.abs() > 1e-3), "arm 2 moves with arm 1");
+    assert!(dq < 1e-9 && dw < 1e-9, "{dq:e} {dw:e}");
+}
