@@ -1,5 +1,5 @@
 //! The ten inertial parameters of a rigid body and their physically
-//! consistent form (docs/spatial-cooperation.md#the-adaptive-object-model).
+//! consistent form (docs/spatial-cooperation.md#the-object).
 //!
 //! `π = (m, h_x, h_y, h_z, I_xx, I_xy, I_yy, I_xz, I_yz, I_zz)` (Pinocchio's
 //! order, `h = m c`, `I` about the body frame's origin). They belong to a

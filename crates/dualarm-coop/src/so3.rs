@@ -1,5 +1,5 @@
 //! Rotations: the exponential and logarithm of SO(3) (Rodrigues), and the
-//! orientation error the controller uses (docs/spatial-cooperation.md#errors).
+//! orientation error the controller uses (docs/spatial-cooperation.md#the-controller).
 //!
 //! `exp(ω) = 1 + sin θ [a] + (1 − cos θ) [a]²` with `θ = |ω|`, `a = ω/θ`;
 //! `log` is its inverse on angles in `[0, π]` (Murray, Li, Sastry, *A
