@@ -8,7 +8,6 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use dualarm_coop::closed_loop::CoopLoop;
 use dualarm_coop::control::{CoopController, Gains};
-use dualarm_coop::pair::PANDA_LEVEL_SEED;
 
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
@@ -33,7 +32,8 @@ static GLOBAL: Counting = Counting;
 #[test]
 fn the_controlled_step_does_not_allocate() {
     let (model, chain, mut x) = support::chain();
-    let controller = CoopController::new(model, Gains::default(), [&PANDA_LEVEL_SEED, &PANDA_LEVEL_SEED]);
+    let posture = support::posture(&x);
+    let controller = CoopController::new(model, Gains::default(), [&posture[0], &posture[1]]);
     let mut run = CoopLoop::new(chain, Some((controller, support::path(2.0))));
     run.step(0.0, &mut x, 1e-3).unwrap();
     let before = ALLOCATIONS.load(Ordering::Relaxed);

@@ -9,15 +9,15 @@ mod support;
 
 use dualarm_coop::closed_loop::CoopLoop;
 use dualarm_coop::control::{CoopController, Gains};
-use dualarm_coop::pair::PANDA_LEVEL_SEED;
 use dualarm_coop::CoopModel;
 
 /// Largest position error (m), orientation error (rad) and grasp-wrench
 /// error against F^d (N, N m) over the 2 s move and 0.5 s of hold, RK4 with step `dt`.
 fn track(nominal: CoopModel, squeeze: f64, dt: f64) -> (f64, f64, f64) {
     let (_, chain, mut x) = support::chain();
+    let posture = support::posture(&x);
     let gains = Gains { squeeze, ..Gains::default() };
-    let controller = CoopController::new(nominal, gains, [&PANDA_LEVEL_SEED, &PANDA_LEVEL_SEED]);
+    let controller = CoopController::new(nominal, gains, [&posture[0], &posture[1]]);
     let mut run = CoopLoop::new(chain, Some((controller, support::path(2.0))));
     let mut t = 0.0;
     let (mut ep, mut er, mut ew) = (0.0_f64, 0.0_f64, 0.0_f64);

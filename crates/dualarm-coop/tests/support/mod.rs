@@ -73,3 +73,8 @@ pub fn chain() -> (CoopModel, ClosedChain, Vec<f64>) {
     let x = start(&m);
     (m, c, x)
 }
+
+/// The redundant arms' posture: the start state's joint angles of each arm.
+pub fn posture(x: &[f64]) -> [Vec<f64>; 2] {
+    [x[..7].to_vec(), x[7..14].to_vec()]
+}
