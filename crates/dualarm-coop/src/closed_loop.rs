@@ -4,6 +4,9 @@
 //! projection back onto the closure ([`ClosedChain::project`]).
 //! docs/spatial-cooperation.md#running-it.
 //!
+//! The state is the chain's `(q_1, q_2, q̇_1, q̇_2)` followed, when the
+//! controller adapts its object model, by θ̂ (10 log-Cholesky parameters).
+//!
 //! After [`CoopLoop::new`], [`CoopLoop::step`] does not allocate
 //! (tests/coop_no_alloc.rs).
 
@@ -14,6 +17,7 @@ use nalgebra::Vector6;
 use crate::chain::{ChainData, ChainOutputs, ClosedChain};
 use crate::control::{ControlOutputs, CoopController};
 use crate::dense::JointVec;
+use crate::inertial::Params;
 use crate::path::SpatialQuintic;
 
 /// The plant, its workspace and what drives it.
@@ -34,6 +38,8 @@ pub struct CoopLoop {
     pub iterations: usize,
     /// Project after each step (default); off, the closure drifts (to measure it).
     pub projection: bool,
+    /// Whether θ̂ follows the chain's state.
+    adaptive: bool,
 }
 
 /// A [`ClosedChain`] with its data, so the integrator sees one [`System`].
@@ -43,18 +49,26 @@ struct Driven<'a> {
     controller: Option<&'a mut (CoopController, SpatialQuintic)>,
     plant: &'a mut ChainOutputs,
     control: &'a mut ControlOutputs,
+    adaptive: bool,
 }
 
 impl System for Driven<'_> {
     fn dim(&self) -> usize {
-        self.chain.state_dim()
+        self.chain.state_dim() + if self.adaptive { 10 } else { 0 }
     }
 
     fn derivative(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), SimError> {
+        let n = self.chain.state_dim();
+        let (x, theta) = x.split_at(n);
+        let (dxdt, dtheta) = dxdt.split_at_mut(n);
         let (qa, qb, va, vb) = self.chain.split(x);
+        let theta: Option<&Params> = if self.adaptive { theta.try_into().ok() } else { None };
         let tau = match self.controller.as_deref_mut() {
             Some((c, path)) => {
-                *self.control = c.control([qa, qb], [va, vb], &path.at(t));
+                *self.control = c.control([qa, qb], [va, vb], &path.at(t), theta);
+                if self.adaptive {
+                    dtheta.copy_from_slice(&self.control.theta_rate);
+                }
                 self.control.tau
             }
             None => [JointVec::zeros(); 2],
@@ -64,10 +78,12 @@ impl System for Driven<'_> {
 }
 
 impl CoopLoop {
-    /// The loop of `chain` driven by `controller` along its path (None: passive).
+    /// The loop of `chain` driven by `controller` along its path (None:
+    /// passive). With `Gains::object_rate > 0` the state carries θ̂ ([`CoopLoop::state_dim`]).
     pub fn new(chain: ClosedChain, controller: Option<(CoopController, SpatialQuintic)>) -> Self {
         let data = chain.data();
-        let rk4 = Rk4::new(chain.state_dim());
+        let adaptive = controller.as_ref().is_some_and(|(c, _)| c.gains().object_rate > 0.0);
+        let rk4 = Rk4::new(chain.state_dim() + if adaptive { 10 } else { 0 });
         Self {
             chain,
             data,
@@ -78,7 +94,13 @@ impl CoopLoop {
             tolerance: 1e-14,
             iterations: 3,
             projection: true,
+            adaptive,
         }
+    }
+
+    /// Length of the state: the chain's, plus 10 when the object model adapts.
+    pub fn state_dim(&self) -> usize {
+        self.chain.state_dim() + if self.adaptive { 10 } else { 0 }
     }
 
     /// The plant.
@@ -88,8 +110,14 @@ impl CoopLoop {
 
     /// Evaluates plant and controller at `(t, x)` (fills [`CoopLoop::plant`] and [`CoopLoop::control`]).
     pub fn evaluate(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), SimError> {
-        let mut sys =
-            Driven { chain: &self.chain, data: &mut self.data, controller: self.controller.as_mut(), plant: &mut self.plant, control: &mut self.control };
+        let mut sys = Driven {
+            chain: &self.chain,
+            data: &mut self.data,
+            controller: self.controller.as_mut(),
+            plant: &mut self.plant,
+            control: &mut self.control,
+            adaptive: self.adaptive,
+        };
         sys.derivative(t, x, dxdt)
     }
 
@@ -97,22 +125,29 @@ impl CoopLoop {
     /// new state (position m, rotation rad), before projection when it is off.
     /// [`CoopLoop::plant`] and [`CoopLoop::control`] then describe `(t, x(t))`.
     pub fn step(&mut self, t: f64, x: &mut [f64], dt: f64) -> Result<Vector6<f64>, SimError> {
-        let mut sys =
-            Driven { chain: &self.chain, data: &mut self.data, controller: self.controller.as_mut(), plant: &mut self.plant, control: &mut self.control };
+        let mut sys = Driven {
+            chain: &self.chain,
+            data: &mut self.data,
+            controller: self.controller.as_mut(),
+            plant: &mut self.plant,
+            control: &mut self.control,
+            adaptive: self.adaptive,
+        };
         let mut observed = Snapshot { plant: ChainOutputs::default(), control: ControlOutputs::default() };
         self.rk4.step_observed(&mut sys, t, x, dt, &mut observed)?;
         self.plant = observed.plant;
         self.control = observed.control;
         let err = |cause: PoseError| SimError { t: t + dt, cause };
         if self.projection {
-            self.chain.project(&mut self.data, x, self.tolerance, self.iterations).map_err(err)?;
+            let n = self.chain.state_dim();
+            self.chain.project(&mut self.data, &mut x[..n], self.tolerance, self.iterations).map_err(err)?;
         }
-        Ok(self.chain.residual(&mut self.data, x))
+        Ok(self.chain.residual(&mut self.data, &x[..self.chain.state_dim()]))
     }
 
     /// Kinetic plus potential energy of the chain at `x`, J.
     pub fn energy(&mut self, x: &[f64]) -> f64 {
-        self.chain.energy(&mut self.data, x)
+        self.chain.energy(&mut self.data, &x[..self.chain.state_dim()])
     }
 }
 

@@ -1,7 +1,7 @@
-//! The paper's controller, eq. (19), on SE(3), in its exact-model form
+//! The paper's controller, eq. (19), on SE(3), without its network
 //! (docs/spatial-cooperation.md#the-controller):
 //! `τ_i = f0_i + J_iᵀ F^d_i + K_s ξ_i + N_iᵀ τ_post,i` — no network term
-//! `Ŵᵀ h` yet and a fixed object model π̂ (its adaptation is not written).
+//! `Ŵᵀ h` yet; the object model π̂ fixed or adapted (below).
 //!
 //! Term by term, with the object's pose `(R, p)` and twist `ν = (ṗ, ω)` from
 //! arm 1's forward kinematics (`T_o = T_g1 B_1⁻¹`, as the paper measures z
@@ -25,6 +25,14 @@
 //!   wrench at the reference acceleration from its model, distributed by the
 //!   grasp matrix's pseudo-inverse, plus a squeeze `s_int` (N) along the
 //!   line between the grasps;
+//! * the adaptive object model (`Gains::object_rate` = γ > 0): π̂ = π(θ̂)
+//!   through the log-Cholesky parameters θ̂ ([`crate::inertial`]), so π̂ is
+//!   physically consistent for every θ̂, with the paper's eq. (17)
+//!   `dπ̂/dt = −Γ₀ Y₀ᵀ s₀` (`s₀ = ν − ν_r`) carried to θ by the chain rule:
+//!   `dθ̂/dt = γ (∂π/∂θ)ᵀ Y₀ᵀ (ν_r − ν)`. θ̂ is state, integrated with the
+//!   plant ([`crate::closed_loop`]). Its gain on π is `γ (∂π/∂θ)(∂π/∂θ)ᵀ`,
+//!   which changes with θ̂: the paper's Lyapunov argument (constant Γ₀) does
+//!   not carry over as it stands;
 //! * redundant arms (7 joints for a 6-D grasp): a posture task
 //!   `τ_post = k_p (q_post − q) − k_d q̇` through the dynamically consistent
 //!   null-space projector `N_iᵀ = 1 − J_iᵀ Λ_i J_i M_i⁻¹`,
@@ -42,6 +50,7 @@ use nalgebra::{Cholesky, Const, Vector3, Vector6};
 use crate::arm::{dynamics, frame_kinematics, jacobian_dot_times};
 use crate::dense::{JointVec, SemiDefinite6, MAX_JOINTS};
 use crate::grasp::{distribute, grasp_line, move_twist, squeeze_and_twist, twist_at_centre, twist_map_dot_times};
+use crate::inertial::{log_cholesky_from_params, log_cholesky_jacobian, params_from_log_cholesky, Params};
 use crate::model::CoopModel;
 use crate::object::world_regressor;
 use crate::path::SpatialReference;
@@ -61,11 +70,13 @@ pub struct Gains {
     pub posture_kd: f64,
     /// The squeeze `s_int` along the line between the grasps, N (≥ 0).
     pub squeeze: f64,
+    /// Γ of the adaptive object model (`Γ = γ 1` on θ, module docs); 0: π̂ fixed.
+    pub object_rate: f64,
 }
 
 impl Default for Gains {
     fn default() -> Self {
-        Self { lambda: 20.0, k_s: 10.0, posture_kp: 10.0, posture_kd: 2.0, squeeze: 0.0 }
+        Self { lambda: 20.0, k_s: 10.0, posture_kp: 10.0, posture_kd: 2.0, squeeze: 0.0, object_rate: 0.0 }
     }
 }
 
@@ -82,9 +93,11 @@ pub struct ControlOutputs {
     pub wrench_d: [Vector6<f64>; 2],
     /// The joint torques, N m (padded).
     pub tau: [JointVec; 2],
+    /// `dθ̂/dt` of the adaptive object model (zero without it).
+    pub theta_rate: [f64; 10],
 }
 
-/// Eq. (19) without the network and with a fixed object model (module docs).
+/// Eq. (19) without the network, the object model fixed or adapted (module docs).
 #[derive(Debug, Clone)]
 pub struct CoopController {
     /// The nominal model: arms, object π̂, grasps.
@@ -110,9 +123,21 @@ impl CoopController {
         &self.model
     }
 
+    /// The gains.
+    pub fn gains(&self) -> &Gains {
+        &self.gains
+    }
+
+    /// θ̂(0): the log-Cholesky parameters of the nominal model's object
+    /// (None if its pseudo-inertia is singular, as for a point mass).
+    pub fn initial_theta(&self) -> Option<Params> {
+        log_cholesky_from_params(&self.model.object)
+    }
+
     /// The torques at the joint state `(q_i, v_i)` of both arms for the
-    /// reference `reference`; no allocation.
-    pub fn control(&mut self, q: [&[f64]; 2], v: [&[f64]; 2], reference: &SpatialReference) -> ControlOutputs {
+    /// reference `reference`, with the object model π̂ = π(θ̂) when `theta_hat`
+    /// is given (else the nominal model's π); no allocation.
+    pub fn control(&mut self, q: [&[f64]; 2], v: [&[f64]; 2], reference: &SpatialReference, theta_hat: Option<&Params>) -> ControlOutputs {
         let g = self.gains;
         let model = &self.model;
         // each arm's terms and its grasp frame
@@ -138,8 +163,17 @@ impl CoopController {
         let nu_r = reference.twist + e * g.lambda;
         let a_r = reference.accel + e_dot * g.lambda;
         // F^d = G⁺ Y(R, ν, a_r) π̂ + squeeze
-        let pi = nalgebra::SVector::<f64, 10>::from_column_slice(&model.object);
-        let resultant = world_regressor(&rot, &nu, &a_r, &model.gravity) * pi;
+        let pi_hat = theta_hat.map_or(model.object, params_from_log_cholesky);
+        let pi = nalgebra::SVector::<f64, 10>::from_column_slice(&pi_hat);
+        let y_o = world_regressor(&rot, &nu, &a_r, &model.gravity);
+        let resultant = y_o * pi;
+        // dθ̂/dt = Γ (∂π/∂θ)ᵀ Y₀ᵀ s, s = ν_r − ν = −s₀ (eq. 17 through θ)
+        let mut theta_rate = [0.0; 10];
+        if let (Some(theta), true) = (theta_hat, g.object_rate > 0.0) {
+            let s = nu_r - nu;
+            let rate = log_cholesky_jacobian(theta).transpose() * (y_o.transpose() * s) * g.object_rate;
+            theta_rate.copy_from_slice(rate.as_slice());
+        }
         let mut wrench_d = distribute(&r, &resultant);
         if g.squeeze != 0.0 {
             let int = squeeze_and_twist(&grasp_line(&r), g.squeeze, 0.0);
@@ -174,6 +208,6 @@ impl CoopController {
             }
             tau[i] = t;
         }
-        ControlOutputs { e, e_dot, pose, wrench_d, tau }
+        ControlOutputs { e, e_dot, pose, wrench_d, tau, theta_rate }
     }
 }

@@ -5,7 +5,8 @@
 //! a closed chain with exact constrained dynamics, the grasp matrix of two
 //! 6-D grasps and its pseudo-inverse, the object's ten inertial parameters
 //! kept physically consistent, a quintic path in SE(3), and the paper's
-//! controller (eq. 19) written on SE(3) in its exact-model form.
+//! controller (eq. 19) on SE(3) without its network, with the object model
+//! fixed or adapted.
 //!
 //! Notation (the paper's symbols, in 3-D):
 //!
