@@ -14,16 +14,22 @@ use dualarm_spatial::Se3;
 use nalgebra::Vector3;
 
 const INSTALL: &str = "the cooperative tests need example-robot-data: run scripts/setup/30-python.sh (scripts/test.sh does; \
-     it installs example-robot-data==6.0.0 into target/py-venv), or set DUALARM_ROBOTS to its robots folder";
+     it installs example-robot-data==6.0.0 into target/py-venv), or set DUALARM_PYTHON_VENV to a venv that has it \
+     or DUALARM_ROBOTS to its robots folder";
 
-/// example-robot-data's `robots` folder: `$DUALARM_ROBOTS`, else target/py-venv's.
+/// example-robot-data's `robots` folder: `$DUALARM_ROBOTS`, else that of the
+/// venv `$DUALARM_PYTHON_VENV` (default target/py-venv, as dualarm-spatial's tests).
 pub fn robots() -> PathBuf {
     if let Some(r) = std::env::var_os("DUALARM_ROBOTS") {
         let r = PathBuf::from(r);
         assert!(r.is_dir(), "DUALARM_ROBOTS = {} is not a folder; {INSTALL}", r.display());
         return r;
     }
-    let python = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/py-venv/bin/python");
+    let venv = match std::env::var_os("DUALARM_PYTHON_VENV") {
+        Some(v) => PathBuf::from(v),
+        None => Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/py-venv"),
+    };
+    let python = venv.join("bin/python");
     assert!(python.is_file(), "no Python at {}: {INSTALL}", python.display());
     let out = Command::new(&python)
         .args(["-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"])
