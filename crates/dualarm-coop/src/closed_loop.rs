@@ -125,6 +125,9 @@ impl CoopLoop {
     /// new state (position m, rotation rad), before projection when it is off.
     /// [`CoopLoop::plant`] and [`CoopLoop::control`] then describe `(t, x(t))`.
     pub fn step(&mut self, t: f64, x: &mut [f64], dt: f64) -> Result<Vector6<f64>, SimError> {
+        if x.len() != self.state_dim() {
+            return Err(SimError { t, cause: PoseError::StateLength { expected: self.state_dim(), got: x.len() } });
+        }
         let mut sys = Driven {
             chain: &self.chain,
             data: &mut self.data,

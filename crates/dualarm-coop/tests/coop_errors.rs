@@ -43,3 +43,15 @@ fn a_finger_opening_outside_its_limits_and_a_massless_box_are_refused() {
     let e = panda_pair(&support::panda_urdf(), 1.0, 0.02, 0.0, support::SIZE).unwrap_err().to_string();
     assert!(e.contains("object.mass"), "{e}");
 }
+
+#[test]
+fn a_state_without_the_adapted_parameters_is_refused() {
+    use dualarm_coop::closed_loop::CoopLoop;
+    use dualarm_coop::control::{CoopController, Gains};
+    let (model, chain, mut x) = support::chain();
+    let posture = support::posture(&x);
+    let controller = CoopController::new(model, Gains { object_rate: 100.0, ..Gains::default() }, [&posture[0], &posture[1]]);
+    let mut run = CoopLoop::new(chain, Some((controller, support::path(2.0))));
+    let e = run.step(0.0, &mut x, 1e-3).unwrap_err().to_string();
+    assert!(e.contains("28 entries, the system 38"), "{e}");
+}
