@@ -128,6 +128,7 @@ pub mod random;
 pub mod reachability;
 pub mod record;
 pub mod sampled_loop;
+pub mod sampled_stability;
 pub mod scenario;
 pub mod sensors;
 pub mod sim;

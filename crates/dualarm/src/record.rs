@@ -130,6 +130,7 @@ timeseries_columns! {
     "internal_force", "N", "the internal force delivered, Nᵀ F (the contact forces)" => delivered;
     "internal_force_predicted", "N", "the internal force the controller's rigid-grasp model predicts (auto and optimal squeeze; NaN otherwise)" => c.internal_force_predicted;
     "squeeze_violation", "N", "the optimal squeeze's least violation of the pads' cones (0 when feasible)" => c.squeeze_violation;
+    "excitation", "N² s", "the object law's excitation certificate: smallest eigenvalue of the information about (M, J), arms' parameters eliminated, relative units (0: not identifiable yet; NaN for the paper's law)" => c.excitation;
 }
 
 /// One row: the values at the start of a step.
@@ -250,6 +251,9 @@ pub struct Summary {
     pub internal_force_error_rms: f64,
     /// max over the held samples of `|Nᵀ (F − F^d)|`, N (NaN without F^d).
     pub internal_force_error_max: f64,
+    /// The object law's excitation certificate at the last sample (column
+    /// `excitation`), N² s; NaN for the paper's law.
+    pub final_excitation: f64,
     /// RMS over the held samples of `Nᵀ (F − F̂)`, delivered minus the controller
     /// model's prediction F̂, N (`auto` and `optimal`; NaN for the other laws).
     pub internal_force_prediction_error_rms: f64,
@@ -294,6 +298,7 @@ impl Summary {
             max_cone_ratio: [f64::NEG_INFINITY; 2],
             internal_force_error_max: f64::NAN,
             internal_force_prediction_error_max: f64::NAN,
+            final_excitation: f64::NAN,
             ..Default::default()
         }
     }
@@ -342,6 +347,7 @@ impl Summary {
         if self.dropped_at.is_none() && row.0[c.held] == 0.0 {
             self.dropped_at = Some(row.0[c.t]);
         }
+        self.final_excitation = row.0[c.excitation];
         self.steps += 1;
         if row.0[c.held] != 0.0 {
             self.add_squeeze(row);
@@ -410,6 +416,7 @@ struct SummaryColumns {
     delivered: usize,
     predicted: usize,
     violation: usize,
+    excitation: usize,
 }
 
 impl SummaryColumns {
@@ -455,4 +462,5 @@ static SUMMARY_COLUMNS: &SummaryColumns = &SummaryColumns {
     delivered: SummaryColumns::find("internal_force"),
     predicted: SummaryColumns::find("internal_force_predicted"),
     violation: SummaryColumns::find("squeeze_violation"),
+    excitation: SummaryColumns::find("excitation"),
 };

@@ -9,7 +9,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::actuators::ActuatorSpec;
 use crate::arm::Link;
+use crate::control::discretization::Discretization;
 use crate::control::nominal::Variant;
+use crate::control::object_law::{IdentificationSpec, ObjectLaw};
 use crate::control::squeeze::Squeeze;
 use crate::control::update_law::AdaptationSpec;
 use crate::model::Elbow;
@@ -105,6 +107,31 @@ pub struct TrajectorySpec {
     pub end: [f64; 3],
     /// T, s (2.05902); the pose is held after T.
     pub duration: f64,
+    /// An identification motion about `start` before the quintic
+    /// ([`crate::trajectory::Excitation`]); absent: none (the quintic starts at t = 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub excitation: Option<ExcitationSpec>,
+}
+
+/// `[trajectory.excitation]`: on each axis `a_i sin²(π t/T_e) sin(2π n_i t/T_e)`
+/// for `0 ≤ t ≤ T_e`, then the quintic (which then ends at T_e + T: lengthen
+/// `sim.duration` to match). Any key given turns it on; the others take
+/// their defaults.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ExcitationSpec {
+    /// T_e, s (1).
+    pub duration: f64,
+    /// a_i: amplitude per axis (x m, y m, θ rad) ((0.01, 0.01, 0.2)).
+    pub amplitude: [f64; 3],
+    /// n_i ≥ 1: whole cycles per axis over T_e ((1, 2, 2)).
+    pub cycles: [u32; 3],
+}
+
+impl Default for ExcitationSpec {
+    fn default() -> Self {
+        Self { duration: 1.0, amplitude: [0.01, 0.01, 0.2], cycles: [1, 2, 2] }
+    }
 }
 
 /// The controller's model error.
@@ -265,6 +292,20 @@ pub struct ControllerSpec {
     /// (absent: [`DEFAULT_MIN_NORMAL_FORCE`]); used by "optimal" only.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub min_normal_force: Option<f64>,
+    /// How the object model σ̂₀ learns: "paper" (eq. 17, from the tracking
+    /// error), "composite", "memory" or "drem" (from the filtered regression of
+    /// the joint torques; docs/model.md#the-object-laws-payload-identification).
+    /// Only the controllers with an object model (paper, paper-no-nn). ("paper")
+    #[serde(default, skip_serializing_if = "ObjectLaw::is_paper")]
+    pub object_law: ObjectLaw,
+    /// The learning laws' settings (`[controller.identification]`); absent: their defaults.
+    #[serde(default, skip_serializing_if = "IdentificationSpec::is_empty")]
+    pub identification: IdentificationSpec,
+    /// With `controller.rate`: "euler" (the law at t_k, held, forward-Euler
+    /// states) or "implicit" (the law at the errors predicted for t_k + T;
+    /// docs/digital-control.md). ("euler")
+    #[serde(default, skip_serializing_if = "Discretization::is_euler")]
+    pub discretization: Discretization,
     /// f_max, N: the largest normal force the "optimal" squeeze asks of each pad
     /// (absent: no bound); used by "optimal" only. Beyond it the law takes the
     /// least-violating wrench and flags the step.
@@ -351,7 +392,7 @@ impl Default for Scenario {
             },
             object: ObjectSpec { mass: 1.0, width: 0.5, height: 0.5, inertia: None },
             grasp: GraspSpec { offsets: [0.0, 0.0], tip_angles: [0.0, std::f64::consts::PI] },
-            trajectory: TrajectorySpec { start: [0.54, 1.4, 0.0], end: [1.2, 1.9, std::f64::consts::PI / 9.0], duration: 2.05902 },
+            trajectory: TrajectorySpec { start: [0.54, 1.4, 0.0], end: [1.2, 1.9, std::f64::consts::PI / 9.0], duration: 2.05902, excitation: None },
             model: ModelSpec { deviation: 0.3, object: NominalObject::default(), arms: NominalArms::default() },
             plant: PlantSpec { kind: PlantKind::Rigid, sigma_min: crate::plant::rigid::DEFAULT_SIGMA_THRESHOLD, friction: PadLaw::default() },
             controller: ControllerSpec {
@@ -365,6 +406,9 @@ impl Default for Scenario {
                 adaptation: AdaptationSpec::default(),
                 min_normal_force: None,
                 max_normal_force: None,
+                object_law: ObjectLaw::Paper,
+                identification: IdentificationSpec::default(),
+                discretization: Discretization::Euler,
             },
             sim: SimSpec { dt: None, duration: 3.0, initial_offset: [0.0; 3], record_every: None, integrator: crate::sim::Integrator::Rk4, seed: None },
             sensors: None,

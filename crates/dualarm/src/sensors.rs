@@ -89,6 +89,21 @@ fn is_zero(n: &usize) -> bool {
     *n == 0
 }
 
+impl SensorSpec {
+    /// The per-sample gain α of the velocity low-pass at period `period`
+    /// when the object's measured velocity comes through it (q̇ filtered and
+    /// the pose not exact): then ż lags the true one by about
+    /// `(1 − α)/α + 1/2` samples. None when ż is not lagged (or the cut-off is not valid).
+    pub fn velocity_lag_alpha(&self, period: f64) -> Option<f64> {
+        match (self.velocity, self.pose, self.velocity_cutoff) {
+            (VelocitySource::Filtered, PoseSource::Kinematics | PoseSource::Tracker, Some(fc)) if fc.is_finite() && fc > 0.0 => {
+                Some(1.0 - (-std::f64::consts::TAU * fc * period).exp())
+            }
+            _ => None,
+        }
+    }
+}
+
 /// A measurement: what the controller believes the state is.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Measurement {

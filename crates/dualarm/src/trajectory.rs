@@ -95,6 +95,60 @@ impl Oscillation {
     }
 }
 
+/// A short identification motion about a pose before the path
+/// (`trajectory.excitation`; docs/payload.md): on each axis
+/// `a_i w(t) sin(2π n_i t / T_e)`, `w = sin²(π t / T_e)`, for 0 ≤ t ≤ T_e.
+/// The window makes it rest-to-rest to the acceleration (w, ẇ vanish at both
+/// ends, and with whole cycles n_i so does the sine), so the path that follows
+/// starts from rest.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Excitation {
+    centre: Vector3<f64>,
+    amplitude: Vector3<f64>,
+    cycles: [u32; 3],
+    duration: f64,
+}
+
+impl Excitation {
+    /// About `centre`; `amplitude` a_i (m, m, rad), `cycles` n_i ≥ 1 per axis, `duration` T_e > 0 (s).
+    pub fn new(centre: Vector3<f64>, amplitude: Vector3<f64>, cycles: [u32; 3], duration: f64) -> Result<Self, ParamError> {
+        for i in 0..3 {
+            finite(&format!("trajectory.excitation.amplitude[{i}]"), amplitude[i], "m or rad")?;
+            if cycles[i] == 0 {
+                return Err(ParamError::new(format!("trajectory.excitation.cycles[{i}]"), 0, "a whole number of cycles >= 1 (the motion ends at rest)"));
+            }
+        }
+        positive("trajectory.excitation.duration", duration, "s")?;
+        Ok(Self { centre, amplitude, cycles, duration })
+    }
+
+    /// T_e, s.
+    pub fn duration(&self) -> f64 {
+        self.duration
+    }
+
+    /// The reference at `t` (the centre at rest outside [0, T_e]).
+    pub fn at(&self, t: f64) -> Reference {
+        if t <= 0.0 || t >= self.duration {
+            return Reference { z: self.centre, ..Default::default() };
+        }
+        let k = std::f64::consts::PI / self.duration;
+        let (sw, cw) = (k * t).sin_cos();
+        // w = sin², ẇ = 2k sin cos, ẅ = 2k² (cos² − sin²)
+        let (w, wd, wdd) = (sw * sw, 2.0 * k * sw * cw, 2.0 * k * k * (cw * cw - sw * sw));
+        let mut r = Reference { z: self.centre, ..Default::default() };
+        for i in 0..3 {
+            let om = 2.0 * k * self.cycles[i] as f64;
+            let (s, c) = (om * t).sin_cos();
+            let a = self.amplitude[i];
+            r.z[i] += a * w * s;
+            r.z_dot[i] = a * (wd * s + w * om * c);
+            r.z_ddot[i] = a * (wdd * s + 2.0 * wd * om * c - w * om * om * s);
+        }
+        r
+    }
+}
+
 /// Any planned path a closed loop can follow.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Path {
@@ -102,6 +156,8 @@ pub enum Path {
     Quintic(Quintic),
     /// A persistently exciting oscillation.
     Oscillation(Oscillation),
+    /// An identification motion at the quintic's start, then the quintic (shifted by T_e).
+    Excited(Excitation, Quintic),
 }
 
 impl Path {
@@ -111,6 +167,13 @@ impl Path {
         match self {
             Path::Quintic(q) => q.at(t),
             Path::Oscillation(o) => o.at(t),
+            Path::Excited(e, q) => {
+                if t < e.duration() {
+                    e.at(t)
+                } else {
+                    q.at(t - e.duration())
+                }
+            }
         }
     }
 
@@ -151,6 +214,17 @@ mod tests {
             assert!(((osc.at(t + h).z_dot - osc.at(t - h).z_dot) / (2.0 * h) - osc.at(t).z_ddot).norm() < 1e-7);
         }
         assert_eq!(osc.at(0.0).z_dot.norm(), 0.0);
+        let ex = Excitation::new(Vector3::new(0.54, 1.4, 0.0), Vector3::new(0.02, 0.03, 0.2), [1, 2, 3], 1.5).unwrap();
+        for t in [0.1, 0.7, 1.3] {
+            let h = 1e-6;
+            assert!(((ex.at(t + h).z - ex.at(t - h).z) / (2.0 * h) - ex.at(t).z_dot).norm() < 1e-8);
+            assert!(((ex.at(t + h).z_dot - ex.at(t - h).z_dot) / (2.0 * h) - ex.at(t).z_ddot).norm() < 1e-6);
+        }
+        // rest-to-rest to the acceleration at both ends, so the path after it starts at rest
+        for t in [1e-9, 1.5 - 1e-9] {
+            let r = ex.at(t);
+            assert!((r.z - Vector3::new(0.54, 1.4, 0.0)).norm() < 1e-12 && r.z_dot.norm() < 1e-7 && r.z_ddot.norm() < 1e-6, "{t}: {r:?}");
+        }
         let end = q.at(2.05902);
         assert!((end.z - Vector3::new(1.2, 1.9, std::f64::consts::PI / 9.0)).norm() < 1e-12);
         assert!(end.z_dot.norm() < 1e-12 && q.at(0.0).z_dot.norm() == 0.0);

@@ -10,6 +10,7 @@
 
 pub mod dynamics;
 pub mod kinematics;
+pub mod regressor;
 
 pub use kinematics::LinkTrig;
 

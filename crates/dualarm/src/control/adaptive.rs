@@ -10,16 +10,19 @@
 //! `F^d = E⁺ F_z^d + N f_int` (docs/model.md#the-squeeze-laws).
 //!
 //! The update laws may carry the modifications of [`super::update_law`]
-//! (off by default: the paper's laws).
+//! (off by default: the paper's laws), and σ̂₀ may learn by one of the laws of
+//! [`super::object_law`] instead of eq. (17) (`controller.object_law`).
 //!
-//! State layout: Ŵ (m×6, row-major) if the network is on, then σ̂₀ (2) if the
-//! object model is on.
+//! State layout: Ŵ (m×6, row-major) if the network is on, then, if the object
+//! model is on, σ̂₀ (2) under the paper's law or the learning law's state.
 
 use nalgebra::{Vector2, Vector3, Vector4, Vector6};
 
+use super::discretization::{implicit_errors, Discretization};
 use super::grasp_force_optimization::optimal_internal_wrench;
 use super::nominal::{force_map, nominal_torque, Variant};
-use super::object_model::{desired_resultant, parameter_rate};
+use super::object_law::{Identification, RegressorSource};
+use super::object_model::{desired_resultant, parameter_rate, regressor};
 use super::rbf::RbfNetwork;
 use super::squeeze::{Squeeze, SqueezeLaw};
 use super::update_law::UpdateLaw;
@@ -43,6 +46,17 @@ pub fn internal_torque(kin: &GraspKinematics, w: &[ContactWrench; 2]) -> Vector6
         tau.fixed_rows_mut::<3>(3 * i).copy_from(&t);
     }
     tau
+}
+
+/// The rigid-grasp kinematics of the planned motion `(z_d, ż_d)` into `kin`
+/// (inverse kinematics on the model's elbow branches); false where the
+/// planned pose cannot be grasped or is singular (then the caller keeps the measured).
+fn planned_kinematics(model: &DualArm, r: &Reference, kin: &mut GraspKinematics) -> bool {
+    let theta = crate::linalg::SinCos::of(r.z.z);
+    match model.grasp_ik(&r.z, theta) {
+        Ok(ik) => kin.set_from_grasp_ik(model, &r.z, &r.z_dot, &ik, theta, 0.0).is_ok(),
+        Err(_) => false,
+    }
 }
 
 /// The contact forces `(f_1, λ_1, f_2, λ_2)` of two contact wrenches.
@@ -71,8 +85,14 @@ pub struct AdaptiveController {
     squeeze: SqueezeLaw,
     /// Modifications of the update laws (the paper's unless [`AdaptiveController::with_update_law`]).
     update_law: UpdateLaw,
+    /// How σ̂₀ learns: None, the paper's eq. (17); else a law of [`super::object_law`].
+    object_law: Option<Identification>,
+    /// The control period of the implicit design ([`super::discretization`]); None: the law at t_k.
+    implicit_period: Option<f64>,
     /// Workspace: the m activations h(x).
     h: Vec<f64>,
+    /// Workspace: the planned motion's kinematics, for an object law whose regressor follows the plan.
+    planned: GraspKinematics,
 }
 
 /// How [`AdaptiveController::evaluate`] treats the weights' rate.
@@ -119,7 +139,43 @@ impl AdaptiveController {
     pub fn new(model: DualArm, gains: Gains, variant: Variant, network: Option<NetworkPart>, object_model: bool) -> Self {
         let m = network.as_ref().map_or(0, |n| n.net.nodes());
         let squeeze = SqueezeLaw { mode: Squeeze::Off, friction: 1.0, margin: 0.0, half_width: 0.0, min_normal_force: 0.0, max_normal_force: f64::INFINITY };
-        Self { model, gains, variant, network, object_model, squeeze, update_law: UpdateLaw::default(), h: vec![0.0; m] }
+        Self { model, gains, variant, network, object_model, squeeze, update_law: UpdateLaw::default(), object_law: None, implicit_period: None, h: vec![0.0; m], planned: GraspKinematics::default() }
+    }
+
+    /// The same controller with σ̂₀ learnt by `law` ([`super::object_law`])
+    /// instead of eq. (17) (it acts only with the object model on).
+    pub fn with_object_law(mut self, law: Option<Identification>) -> Self {
+        self.object_law = law;
+        self
+    }
+
+    /// The same controller discretised by `design` at the control period
+    /// `period` ([`super::discretization`]; `euler` leaves the law as it is).
+    pub fn with_discretization(mut self, design: Discretization, period: f64) -> Self {
+        self.implicit_period = (design == Discretization::Implicit).then_some(period);
+        self
+    }
+
+    /// The object law in force (None: the paper's eq. 17).
+    pub fn object_law(&self) -> Option<&Identification> {
+        self.object_law.as_ref()
+    }
+
+    /// The length of the object model's state (0 without it).
+    fn object_dim(&self) -> usize {
+        match (&self.object_law, self.object_model) {
+            (_, false) => 0,
+            (None, true) => 2,
+            (Some(l), true) => l.state_dim(),
+        }
+    }
+
+    /// σ̂₀ = (M̂, Ĵ) that eq. (19) uses at the object model's state `x`.
+    fn sigma_hat(&self, x: &[f64]) -> Vector2<f64> {
+        match &self.object_law {
+            None => Vector2::new(x[0], x[1]),
+            Some(l) => l.estimate(x),
+        }
     }
 
     /// The same controller with the squeeze `squeeze` added to its desired
@@ -144,8 +200,20 @@ impl AdaptiveController {
     /// rigid-grasp model (its nominal masses) predicts under the torque `tau`
     /// at the measured state (docs/model.md#the-rigid-grasp-plant: `w_i = J_i⁻ᵀ (τ_i − H_i q̈_i − C_i q̇_i − G_i)`).
     pub fn predicted_wrenches(&self, kin: &GraspKinematics, tau: &Vector6<f64>) -> [ContactWrench; 2] {
+        self.predicted_wrenches_with(kin, tau, None)
+    }
+
+    /// [`AdaptiveController::predicted_wrenches`] with the object's (M, J)
+    /// replaced by `object` when given (a learning object law's estimate: the
+    /// prediction then holds the payload the law has found, not the nominal one).
+    fn predicted_wrenches_with(&self, kin: &GraspKinematics, tau: &Vector6<f64>, object: Option<Vector2<f64>>) -> [ContactWrench; 2] {
         // a stack copy of the model (no heap), only in auto mode
-        let (_, w) = RigidGrasp::new(self.model.clone(), 0.0).forward_dynamics(kin, tau);
+        let mut model = self.model.clone();
+        if let Some(s) = object.filter(|s| s.x > 0.0 && s.y > 0.0 && s.iter().all(|v| v.is_finite())) {
+            let o = &self.model.object;
+            model.object = crate::object::Object::new(s.x, o.width(), o.height(), Some(s.y), o.gravity()).unwrap_or(*o);
+        }
+        let (_, w) = RigidGrasp::new(model, 0.0).forward_dynamics(kin, tau);
         [paper_wrench(0, kin.theta_sin_cos, &w[0]), paper_wrench(1, kin.theta_sin_cos, &w[1])]
     }
 
@@ -193,8 +261,18 @@ impl Controller for AdaptiveController {
     }
 
     fn project_state(&self, state: &mut [f64]) {
-        let (w, sigma) = state.split_at_mut(self.weight_count());
-        self.update_law.project_state(w, sigma);
+        let (w, object) = state.split_at_mut(self.weight_count());
+        match &self.object_law {
+            None => self.update_law.project_state(w, object),
+            Some(l) => {
+                self.update_law.project_state(w, &mut []);
+                l.project_state(object);
+            }
+        }
+    }
+
+    fn sigma0_hat(&self, state: &[f64]) -> Option<Vector2<f64>> {
+        self.object_model.then(|| self.sigma_hat(&state[self.weight_count()..]))
     }
 
     fn weight_norm(&self, state: &[f64]) -> f64 {
@@ -202,7 +280,7 @@ impl Controller for AdaptiveController {
     }
 
     fn state_dim(&self) -> usize {
-        self.weight_count() + if self.object_model { 2 } else { 0 }
+        self.weight_count() + self.object_dim()
     }
 
     fn initial_state(&self, x: &mut [f64]) {
@@ -210,10 +288,14 @@ impl Controller for AdaptiveController {
         if let Some(n) = &self.network {
             x[..nw].fill(n.w0);
         }
-        if self.object_model {
-            let s0 = self.nominal_sigma0();
-            x[nw] = s0.x;
-            x[nw + 1] = s0.y;
+        match (&self.object_law, self.object_model) {
+            (_, false) => {}
+            (None, true) => {
+                let s0 = self.nominal_sigma0();
+                x[nw] = s0.x;
+                x[nw + 1] = s0.y;
+            }
+            (Some(l), true) => l.initial_state(&mut x[nw..]),
         }
     }
 
@@ -226,18 +308,26 @@ impl AdaptiveController {
     /// Eq. (19) at one evaluation, with the weights as `mode` says.
     fn evaluate(&mut self, kin: &GraspKinematics, r: &Reference, state: &[f64], dstate: &mut [f64], mode: WeightRate<'_>) -> ControlOutputs {
         let g = &self.gains;
+        let nw = self.weight_count();
+        let sigma_hat = self.object_model.then(|| self.sigma_hat(&state[nw..]));
         let err = TrackingError::new(kin, r, &g.lambda);
+        // the errors the feedback reads: the measured ones, or (implicit design) those
+        // predicted for the end of the period; the update laws always read the measured ones
+        let fb = match self.implicit_period {
+            Some(period) => implicit_errors(&self.model, kin, &err, g, self.variant, sigma_hat, period),
+            None => err,
+        };
         let xi = joint_error(kin, &err.s);
+        let xi_fb = if self.implicit_period.is_some() { joint_error(kin, &fb.s) } else { xi };
         let grasp = &self.model.grasp;
         let e_pinv = grasp.grasp_matrix_pinv(kin.theta_sin_cos);
         let jbt = grasp.force_jacobian_t(kin.theta_sin_cos, &kin.j);
         let jbt_epinv = force_map(&jbt, &e_pinv);
-        let a = r.z_ddot + g.lambda.component_mul(&err.e_dot);
-        let v = r.z_dot + g.lambda.component_mul(&err.e);
-        let mut tau = nominal_torque(&self.model, kin, &a, &v, self.variant, &jbt_epinv) + g.ks.component_mul(&xi);
+        let a = r.z_ddot + g.lambda.component_mul(&fb.e_dot);
+        let v = r.z_dot + g.lambda.component_mul(&fb.e);
+        let mut tau = nominal_torque(&self.model, kin, &a, &v, self.variant, &jbt_epinv) + g.ks.component_mul(&xi_fb);
         let mut out = ControlOutputs { sigma0_hat: self.nominal_sigma0(), internal_force_predicted: f64::NAN, ..Default::default() };
 
-        let nw = self.weight_count();
         if let Some(n) = &self.network {
             let x = Vector6::new(err.e.x, err.e.y, err.e.z, err.e_dot.x, err.e_dot.y, err.e_dot.z);
             let w_hat = &state[..nw];
@@ -265,18 +355,19 @@ impl AdaptiveController {
                 }
             }
         }
-        if self.object_model {
-            let sigma_hat = Vector2::new(state[nw], state[nw + 1]);
+        if let Some(sigma_hat) = sigma_hat {
             let z_dot_r = r.z_dot + g.gamma.component_mul(&err.e);
             let z_ddot_r = r.z_ddot + g.gamma.component_mul(&err.e_dot);
             let s0 = kin.z_dot - z_dot_r;
             let gravity = self.model.object.gravity();
-            let fz_d = desired_resultant(&z_ddot_r, gravity, &sigma_hat);
+            // F_z^d's z̈_r is feedback (its γ ė term): the implicit design's from fb
+            let z_ddot_r_fb = if self.implicit_period.is_some() { r.z_ddot + g.gamma.component_mul(&fb.e_dot) } else { z_ddot_r };
+            let fz_d = desired_resultant(&z_ddot_r_fb, gravity, &sigma_hat);
             let f_min: Vector4<f64> = e_pinv * fz_d;
             let n = grasp.internal_force();
             let base = tau + jbt * f_min;
             let predicted = match self.squeeze.mode {
-                Squeeze::Auto | Squeeze::Optimal => self.predicted_wrenches(kin, &base),
+                Squeeze::Auto | Squeeze::Optimal => self.predicted_wrenches_with(kin, &base, self.object_law.as_ref().map(|_| sigma_hat)),
                 _ => [ContactWrench::default(); 2],
             };
             let f_d = if self.squeeze.mode == Squeeze::Optimal {
@@ -296,12 +387,27 @@ impl AdaptiveController {
                 tau = base + jbt * (f_d - f_min);
                 f_d
             };
-            let mut rate = parameter_rate(&z_ddot_r, gravity, &s0, &g.gamma0);
-            if !self.update_law.is_paper() {
-                self.update_law.sigma0_rate(&sigma_hat, &mut rate, err.s.norm());
+            match &self.object_law {
+                None => {
+                    let mut rate = parameter_rate(&z_ddot_r, gravity, &s0, &g.gamma0);
+                    if !self.update_law.is_paper() {
+                        self.update_law.sigma0_rate(&sigma_hat, &mut rate, err.s.norm());
+                    }
+                    dstate[nw] = rate.x;
+                    dstate[nw + 1] = rate.y;
+                }
+                Some(law) => {
+                    // eq. (17)'s tracking term Y₀ᵀ s₀, then the law's rates for the torque it applies
+                    let tracking = regressor(&z_ddot_r, gravity).transpose() * s0;
+                    let along = if law.regressor() == RegressorSource::Planned && planned_kinematics(&self.model, r, &mut self.planned) {
+                        &self.planned
+                    } else {
+                        kin
+                    };
+                    law.rates(&self.model, kin, along, &tau, &tracking, &g.gamma0, &state[nw..], &mut dstate[nw..]);
+                    out.excitation = law.excitation(&state[nw..]);
+                }
             }
-            dstate[nw] = rate.x;
-            dstate[nw + 1] = rate.y;
             out.fz_d = fz_d;
             out.f_d = f_d;
             out.internal_direction = n;

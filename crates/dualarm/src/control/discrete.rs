@@ -114,14 +114,18 @@ impl<C: Controller> DiscreteController<C> {
     }
     /// σ̂₀ = (M̂, Ĵ), None without an object model.
     pub fn sigma0_hat(&self) -> Option<Vector2<f64>> {
-        let n = self.controller.weight_count();
-        (self.state.len() == n + 2).then(|| Vector2::new(self.state[n], self.state[n + 1]))
+        self.controller.sigma0_hat(&self.state)
     }
-    /// Replaces σ̂₀ (an error without an object model).
+    /// Replaces σ̂₀ (an error without an object model, or when σ̂₀ is not a
+    /// state of its own: a learning object law keeps its information instead).
     pub fn set_sigma0_hat(&mut self, sigma0: Vector2<f64>) -> Result<(), ParamError> {
         let n = self.controller.weight_count();
         if self.state.len() != n + 2 {
-            return Err(ParamError::new("sigma0_hat", "(M, J)", "a controller with an object model (paper, paper-no-nn)"));
+            return Err(ParamError::new(
+                "sigma0_hat",
+                "(M, J)",
+                "a controller whose object model is the paper's eq. (17) (controller.kind paper or paper-no-nn, controller.object_law = \"paper\")",
+            ));
         }
         self.state[n] = sigma0.x;
         self.state[n + 1] = sigma0.y;

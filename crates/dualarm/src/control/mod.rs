@@ -10,8 +10,10 @@
 pub mod adaptive;
 pub mod computed_torque;
 pub mod discrete;
+pub mod discretization;
 pub mod grasp_force_optimization;
 pub mod nominal;
+pub mod object_law;
 pub mod object_model;
 pub mod rbf;
 pub mod squeeze;
@@ -24,7 +26,7 @@ use crate::model::GraspKinematics;
 use crate::trajectory::Reference;
 
 /// What a controller reports at one evaluation.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ControlOutputs {
     /// Joint torques τ (arm 1's three, then arm 2's), N m.
     pub tau: Vector6<f64>,
@@ -45,6 +47,26 @@ pub struct ControlOutputs {
     /// controller's own rigid-grasp model predicts for the torque it applies
     /// (`auto` and `optimal`, which compute that prediction); NaN for the other laws.
     pub internal_force_predicted: f64,
+    /// The object law's excitation certificate ([`object_law::Identification::excitation`]),
+    /// N² s: 0 while (M, J) cannot be told apart from the data; NaN for the
+    /// paper's law and the controllers without an object model.
+    pub excitation: f64,
+}
+
+impl Default for ControlOutputs {
+    /// Every figure zero, the excitation certificate NaN (no information matrix).
+    fn default() -> Self {
+        Self {
+            tau: Vector6::zeros(),
+            fz_d: Vector3::zeros(),
+            f_d: Vector4::zeros(),
+            sigma0_hat: Vector2::zeros(),
+            squeeze_violation: 0.0,
+            internal_direction: Vector4::zeros(),
+            internal_force_predicted: 0.0,
+            excitation: f64::NAN,
+        }
+    }
 }
 
 impl ControlOutputs {
@@ -55,7 +77,16 @@ impl ControlOutputs {
         let nan2 = Vector2::repeat(f64::NAN);
         let nan3 = Vector3::repeat(f64::NAN);
         let nan4 = Vector4::repeat(f64::NAN);
-        Self { tau, fz_d: nan3, f_d: nan4, sigma0_hat: nan2, squeeze_violation: f64::NAN, internal_direction: nan4, internal_force_predicted: f64::NAN }
+        Self {
+            tau,
+            fz_d: nan3,
+            f_d: nan4,
+            sigma0_hat: nan2,
+            squeeze_violation: f64::NAN,
+            internal_direction: nan4,
+            internal_force_predicted: f64::NAN,
+            excitation: f64::NAN,
+        }
     }
 }
 
@@ -85,9 +116,16 @@ pub trait Controller {
     }
 
     /// Number of network weights at the front of the state (Ŵ, m×6 row-major);
-    /// any further entries are σ̂₀ = (M̂, Ĵ). 0 without a network (the default).
+    /// any further entries are the object model's (σ̂₀ = (M̂, Ĵ) under the
+    /// paper's law). 0 without a network (the default).
     fn weight_count(&self) -> usize {
         0
+    }
+
+    /// σ̂₀ = (M̂, Ĵ) held in `state` (for a learning law, the estimate its
+    /// state gives); None for a controller without an object model (the default).
+    fn sigma0_hat(&self, _state: &[f64]) -> Option<Vector2<f64>> {
+        None
     }
 }
 

@@ -118,6 +118,13 @@ impl Controller for AnyController {
             AnyController::Passive(c) => c.weight_norm(state),
         }
     }
+    fn sigma0_hat(&self, state: &[f64]) -> Option<nalgebra::Vector2<f64>> {
+        match self {
+            AnyController::Adaptive(c) => c.sigma0_hat(state),
+            AnyController::ComputedTorque(c) => c.sigma0_hat(state),
+            AnyController::Passive(c) => c.sigma0_hat(state),
+        }
+    }
     fn weight_count(&self) -> usize {
         match self {
             AnyController::Adaptive(c) => c.weight_count(),

@@ -11,6 +11,8 @@ use crate::control::adaptive::{AdaptiveController, NetworkPart};
 use crate::control::computed_torque::ComputedTorque;
 use crate::control::rbf::RbfNetwork;
 use crate::control::squeeze::{Squeeze, SqueezeLaw};
+use crate::control::discretization::Discretization;
+use crate::control::object_law::{Identification, ObjectLaw, RegressorSource};
 use crate::control::update_law::UpdateLaw;
 use crate::control::{Gains, Passive};
 use crate::error::{finite, positive, ParamError, SimError};
@@ -23,7 +25,7 @@ use crate::scenario::{ArmSpec, ControllerKind, NominalArm, PlantKind, Scenario};
 use crate::sensors::Sensors;
 use crate::sim::step::choose_step;
 use crate::sim::{step_count, Integrator, System};
-use crate::trajectory::Quintic;
+use crate::trajectory::{Excitation, Path, Quintic};
 
 /// The step count and recording interval of `sim`, refused with the key when
 /// a run could not meet them (too many steps, or too many recorded rows).
@@ -84,10 +86,75 @@ impl Scenario {
         DualArm::new([left, right], object, self.grasp.offsets, self.grasp.tip_angles, [self.arms.left.elbow, self.arms.right.elbow])
     }
 
-    /// The planned path.
+    /// The planned path's quintic (without the identification motion).
     pub fn quintic(&self) -> Result<Quintic, ParamError> {
         let t = &self.trajectory;
         Quintic::new(Vector3::from(t.start), Vector3::from(t.end), t.duration)
+    }
+
+    /// The planned path: the quintic, after the identification motion
+    /// `trajectory.excitation` when given.
+    pub fn path(&self) -> Result<Path, ParamError> {
+        let q = self.quintic()?;
+        match &self.trajectory.excitation {
+            None => Ok(q.into()),
+            Some(e) => Ok(Path::Excited(Excitation::new(q.start(), Vector3::from(e.amplitude), e.cycles, e.duration)?, q)),
+        }
+    }
+
+    /// The object law (`controller.object_law`, `[controller.identification]`),
+    /// validated against the controller kind, the nominal model and the control period.
+    pub fn object_law(&self, nominal: &DualArm, period: Option<f64>) -> Result<Option<Identification>, ParamError> {
+        let c = &self.controller;
+        if !c.object_law.is_paper() {
+            if !matches!(c.kind, ControllerKind::Paper | ControllerKind::PaperNoNn) {
+                return Err(ParamError::new(
+                    "controller.object_law",
+                    format!("\"{}\"", ObjectLaw::ALL[c.object_law as usize]),
+                    format!("\"paper\" for controller.kind = \"{}\", which has no object model (paper and paper-no-nn do)", ControllerKind::ALL[c.kind as usize]),
+                ));
+            }
+            for (given, key) in [(c.adaptation.sigma0_min.is_some(), "sigma0_min"), (c.adaptation.sigma0_max.is_some(), "sigma0_max")] {
+                if given {
+                    return Err(ParamError::new(
+                        format!("controller.adaptation.{key}"),
+                        "(given)",
+                        "controller.object_law = \"paper\" (the learning laws keep (M^, J^) in the physically consistent set by projection instead)",
+                    ));
+                }
+            }
+        }
+        let law = c.identification.identification(c.object_law, nominal, period)?;
+        // a measured velocity that lags (filtered q̇, pose from the joints): the measured regression lags alike
+        Ok(match (law, period, self.sensors.as_ref()) {
+            (Some(l), Some(t), Some(s)) if l.regressor() == RegressorSource::Measured => Some(match s.velocity_lag_alpha(t) {
+                Some(alpha) => l.with_velocity_lag(t, alpha),
+                None => l,
+            }),
+            (l, _, _) => l,
+        })
+    }
+
+    /// The discretisation (`controller.discretization`), validated: a design of
+    /// the sampled loop (needs `controller.rate`), for the adaptive controllers.
+    pub fn discretization(&self, period: Option<f64>) -> Result<Discretization, ParamError> {
+        let c = &self.controller;
+        let d = c.discretization;
+        if d.is_euler() {
+            return Ok(d);
+        }
+        let name = format!("\"{}\"", Discretization::ALL[d as usize]);
+        if period.is_none() {
+            return Err(ParamError::new("controller.discretization", name, "\"euler\" without controller.rate (a discretisation is a design of the sampled loop)"));
+        }
+        if !matches!(c.kind, ControllerKind::Paper | ControllerKind::PaperNoNn | ControllerKind::Eq14) {
+            return Err(ParamError::new(
+                "controller.discretization",
+                name,
+                format!("\"euler\" for controller.kind = \"{}\" (the designs discretise eq. 19 and its reductions paper, paper-no-nn, eq14)", ControllerKind::ALL[c.kind as usize]),
+            ));
+        }
+        Ok(d)
     }
 
     /// The controller's gains.
@@ -240,7 +307,7 @@ impl Scenario {
         }
         let model = self.dual_arm()?;
         let nominal = self.nominal_model(&model)?;
-        let trajectory = self.quintic()?;
+        let trajectory = self.path()?;
         let gains = self.gains()?;
         let plant = match self.plant.kind {
             PlantKind::Rigid => AnyPlant::Rigid(RigidGrasp::new(model.clone(), self.plant.sigma_min)),
@@ -257,13 +324,18 @@ impl Scenario {
             Ok(NetworkPart { net: RbfNetwork::new(r.nodes, r.centre_min, r.centre_max, r.width, r.rate)?, w0: r.w0 })
         };
         let variant = self.controller.variant;
+        let object_law = self.object_law(&nominal, period)?;
+        let design = self.discretization(period)?;
         let adaptive = |network: Option<NetworkPart>| {
-            AnyController::Adaptive(AdaptiveController::new(nominal.clone(), gains, variant, network, true).with_squeeze(squeeze).with_update_law(law))
+            let c = AdaptiveController::new(nominal.clone(), gains, variant, network, true).with_squeeze(squeeze).with_update_law(law);
+            AnyController::Adaptive(c.with_object_law(object_law.clone()).with_discretization(design, period.unwrap_or(0.0)))
         };
         let controller = match self.controller.kind {
             ControllerKind::Paper => adaptive(Some(network()?)),
             ControllerKind::PaperNoNn => adaptive(None),
-            ControllerKind::Eq14 => AnyController::Adaptive(AdaptiveController::new(nominal.clone(), gains, variant, None, false)),
+            ControllerKind::Eq14 => {
+                AnyController::Adaptive(AdaptiveController::new(nominal.clone(), gains, variant, None, false).with_discretization(design, period.unwrap_or(0.0)))
+            }
             ControllerKind::ComputedTorque => AnyController::ComputedTorque(ComputedTorque::new(model.clone(), gains)),
             ControllerKind::Passive => AnyController::Passive(Passive),
         };
