@@ -92,7 +92,7 @@ def table_payload(base, d, title, masses=MASSES, laws=LAWS):
 
 if SECTION in ("all", "main"):
     # the paper's settings (deviation 0.3, W(0) = 6, continuous) with the controller's nominal object 1 kg/1.3
-    table_payload([], 0.3, "Main table: deviation 0.3, Ŵ(0) = 6, continuous, arms identified (proximal)")
+    table_payload([], 0.3, "Main table: deviation 0.3, Ŵ(0) = 6, continuous, arms identified by one scale each (the default)")
     table_payload(["model.deviation=0"], 0.0, "Arms exact (deviation 0), nominal object 1 kg, Ŵ(0) = 6")
 
 if SECTION in ("all", "w0"):

@@ -189,3 +189,68 @@ fn optimal_squeeze_control_step_and_pad_loop_do_not_allocate() {
         assert_eq!(n, 0, "optimal: the pad loop allocated {n} times");
     }
 }
+
+#[test]
+fn every_object_law_steps_without_allocating() {
+    use dualarm::control::object_law::{ArmIdentification, IdentificationSpec, ObjectLaw, RegressorSource};
+    use dualarm::control::squeeze::Squeeze;
+    use dualarm::sensors::{PoseSource, SensorSpec, VelocitySource};
+    for law in [ObjectLaw::Composite, ObjectLaw::Memory, ObjectLaw::Drem] {
+        // continuous time, arms' scales identified, the planned regressor and the auto squeeze
+        // (whose prediction uses the learnt payload)
+        let mut sc = Scenario::default();
+        sc.controller.object_law = law;
+        sc.controller.squeeze = Squeeze::Auto;
+        sc.controller.identification = IdentificationSpec { regressor: Some(RegressorSource::Planned), ..Default::default() };
+        let ex = sc.build().unwrap();
+        let mut sys = ex.system.clone();
+        let np = sys.plant_dim();
+        let kin = dualarm::GraspKinematics::measured(&sys.plant, 0.0, &ex.x0[..np]).unwrap();
+        let r = sys.trajectory.at(0.1);
+        let mut dstate = vec![0.0; sys.controller.state_dim()];
+        let xc = ex.x0[np..].to_vec();
+        let n = allocations_during(|| {
+            for k in 0..100 {
+                let out = sys.controller.control(k as f64 * 1e-3, &kin, &r, &xc, &mut dstate);
+                std::hint::black_box(out);
+            }
+        });
+        assert_eq!(n, 0, "{law:?}: the control step allocated {n} times");
+        let mut rk = Rk4::new(sys.dim());
+        let mut x = ex.x0.clone();
+        let steps = 300;
+        let mut rec = Recorder::with_capacity(steps);
+        let n = allocations_during(|| {
+            for k in 0..steps {
+                rk.step_observed(&mut sys, k as f64 * ex.dt, &mut x, ex.dt, &mut rec).unwrap();
+            }
+        });
+        assert_eq!(n, 0, "{law:?}: the stepping loop allocated {n} times");
+        assert!(rec.samples.last().unwrap().get("excitation") > 0.0, "{law:?}: the path excites");
+
+        // sampled at 1 kHz with encoders and the filtered velocity (the lagged regression),
+        // every arm parameter free (the largest information matrix)
+        let mut sc = Scenario::default();
+        sc.controller.object_law = law;
+        sc.controller.rate = Some(1000.0);
+        sc.controller.identification = IdentificationSpec { arms: Some(ArmIdentification::All), ..Default::default() };
+        sc.sensors = Some(SensorSpec {
+            encoder_counts: Some(1 << 17),
+            q_noise: None,
+            velocity: VelocitySource::Filtered,
+            velocity_cutoff: Some(30.0),
+            pose: PoseSource::Kinematics,
+            tracker_noise: None,
+            tracker_latency: None,
+            delay: 0,
+        });
+        let mut ex = sc.build().unwrap();
+        let mut x = ex.x0[..np].to_vec();
+        let steps = 300;
+        let mut rec = Recorder::with_capacity(steps + 1);
+        let digital = ex.digital.as_mut().expect("a control rate gives the sampled loop");
+        let n = allocations_during(|| digital.run(&mut x, steps, &mut rec).unwrap());
+        assert_eq!(rec.samples.len(), steps + 1);
+        assert_eq!(n, 0, "{law:?}: the sampled loop allocated {n} times");
+    }
+}

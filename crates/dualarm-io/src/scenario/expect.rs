@@ -40,6 +40,10 @@ pub fn is_internal(message: &str) -> bool {
 pub fn describe(path: &KeyPath, value: &Value, message: &str, reference: &Value) -> String {
     let message = message.trim();
     let Some(expected) = expected(path, reference) else {
+        // an optional key the reference leaves out (controller.object_law): its names all the same
+        if let (Value::String(_), Some(names)) = (value, names_of(path, reference)) {
+            return format!("unknown value; expected one of: {names}");
+        }
         return if is_internal(message) { "a value of another type is expected here (`dualarm keys` lists every key)".into() } else { message.into() };
     };
     if let (Value::String(_), Expected::Names(names)) = (value, &expected) {
@@ -108,6 +112,13 @@ fn lookup_any_index<'a>(path: &KeyPath, reference: &'a Value) -> Option<&'a Valu
 fn names_of(path: &KeyPath, reference: &Value) -> Option<String> {
     let mut trial = reference.clone();
     let probe = "\u{1}";
+    // the tables an optional key's parents leave out (`[controller.identification]`)
+    for n in 1..path.0.len() {
+        let parent = KeyPath(path.0[..n].to_vec());
+        if parent.slot(&mut trial).ok()?.is_none() {
+            parent.insert(&mut trial, Value::Table(Default::default())).ok()?;
+        }
+    }
     path.insert(&mut trial, Value::String(probe.into())).ok()?;
     let message = trial.try_into::<Scenario>().err()?.message().trim().to_string();
     let list = message.rsplit_once("expected ").map(|(_, l)| l)?;
@@ -133,6 +144,11 @@ mod tests {
         assert_eq!(m, "unknown value; expected one of: paper, paper-no-nn, eq14, computed-torque, passive");
         let m = words("controller.squeeze", Value::Boolean(true), "invalid type: boolean `true`, expected ...");
         assert!(m.contains("\"auto-forces\"") && m.contains("internal force"), "{m}");
+        // optional keys the reference leaves out name their values too
+        let m = words("controller.object_law", Value::String("ls".into()), "unknown variant `ls`, expected one of ...");
+        assert_eq!(m, "unknown value; expected one of: paper, composite, memory, drem");
+        let m = words("controller.identification.arms", Value::String("links".into()), "unknown variant `links`, expected one of ...");
+        assert_eq!(m, "unknown value; expected one of: nominal, scale, proximal, all");
     }
 
     #[test]
