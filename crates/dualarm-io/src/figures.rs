@@ -81,6 +81,16 @@ fn saturation(f: &RunFigures, joint: usize) -> FigureValue {
     f.summary.saturation_fraction().map_or(FigureValue::Absent, |s| num(s[joint]))
 }
 
+/// The learning object laws' certificate; absent (not NaN) for the paper's law,
+/// so today's summary.json keeps its keys.
+fn excitation(f: &RunFigures) -> FigureValue {
+    if f.summary.final_excitation.is_nan() {
+        FigureValue::Absent
+    } else {
+        num(f.summary.final_excitation)
+    }
+}
+
 macro_rules! figures {
     ($( $name:literal, $json:literal, $unit:literal, $meaning:literal => |$f:ident| $value:expr; )*) => {
         /// Every figure of a run, in the order of `summary.json` and the CSV columns.
@@ -121,6 +131,7 @@ figures! {
     "internal_force_prediction_error_max", "squeeze.internal_force_prediction_error_max", "N", "largest |Nᵀ (F − F̂)|" => |f| num(f.summary.internal_force_prediction_error_max);
     "squeeze_infeasible_steps", "squeeze.infeasible_steps", "samples", "samples where no internal wrench kept both pads inside their cones (optimal)" => |f| FigureValue::Count(f.summary.squeeze_infeasible_steps);
     "max_squeeze_violation", "squeeze.max_violation", "N", "the optimal squeeze's largest least violation of the cones" => |f| num(f.summary.max_squeeze_violation);
+    "final_excitation", "final_excitation", "N² s", "the object law's excitation certificate at the last sample (column excitation; absent for the paper's law)" => |f| excitation(f);
 }
 
 /// The figure named `name`.
