@@ -110,7 +110,7 @@ if SECTION in ("all", "hold"):
             "sensors.velocity_cutoff=50", "sensors.pose=kinematics", "controller.rbf.w0=0"]
     extra = [s for s in sys.argv[4:]]
     for law in LAWS:
-        sm, rows, shown = run(hold + law_sets(law) + extra)
+        sm, rows, shown = run(hold + law_sets(law) + (extra if law != "paper" else []))
         a, b = at(rows, 2.05902), rows[-1]
         tail = [r for r in rows if r["t"] > 2.5]
         he = max(max(abs(r["e_x"]), abs(r["e_y"])) for r in tail) if tail else float("nan")
@@ -123,9 +123,21 @@ if SECTION in ("all", "structural"):
     print("|---|---|---|---|---|---|")
     link3 = ["model.arms.left.masses=[1.1538461538461537,0.923076923076923,1.0]", "model.arms.left.inertias=[0.09615384615384615,0.04923076923076923,0.03]",
              "model.arms.right.masses=[1.1538461538461537,0.923076923076923,1.0]", "model.arms.right.inertias=[0.09615384615384615,0.04923076923076923,0.03]"]
-    for arms in ("nominal", "proximal", "all"):
+    for arms in ("nominal", "scale", "proximal", "all"):
         for known, extra in (("/1.3", []), ("exact", link3)):
             sets = nominal(0.3) + payload(2.0) + ["controller.object_law=composite", f"controller.identification.arms={arms}"] + extra
             sm, rows, shown = run(sets)
             end = rows[-1]
             print(f"| {arms} | {known} | {(end['m_hat'] - 2) / 2:+.1%} | {(end['j_hat'] - 2 * J_PER_KG) / (2 * J_PER_KG):+.1%} | {fmt(end['excitation'])} | `{shown}` |")
+
+if SECTION in ("all", "pads"):
+    print("\n### Pad plant, optimal squeeze with 30 N least normal force (deviation 0.3, Ŵ(0) = 6)\n")
+    print("| law | M kg | status | dropped at s | final M^ | min f1 / f2 N | max e_x mm | command |")
+    print("|---|---|---|---|---|---|---|---|")
+    pads = ["plant.kind=friction", "controller.squeeze=optimal", "controller.min_normal_force=30"]
+    for m in MASSES:
+        for law in LAWS:
+            sm, rows, shown = run(pads + nominal(0.3) + payload(m) + law_sets(law))
+            f = sm.get("min_normal_force") or {}
+            print(f"| {law} | {m} | {sm['status']} | {fmt(sm.get('dropped_at'))} | {fmt(rows[-1]['m_hat'])} | "
+                  f"{fmt(f.get('f1'))} / {fmt(f.get('f2'))} | {fmt((sm.get('max_abs_error') or {}).get('x', float('nan')) * 1e3)} | `{shown}` |")

@@ -106,7 +106,7 @@ pub const KEYS: &[Key] = &[
     opt("controller.identification.filter", "1/s", "lambda_f of the regression filter lambda_f/(s + lambda_f); omitted: 20 (with controller.rate: <= rate)"),
     opt("controller.identification.forgetting", "1/s", "l >= 0: forgetting of the information integrals Q, r; omitted: 0 (the whole run)"),
     opt("controller.identification.arms", "-", "what of the arms is identified too: \"nominal\" (nothing), \"scale\" (one factor per arm; the default), \"proximal\" or \"all\" (base parameters; then M, J are not identifiable, docs/payload.md)"),
-    opt("controller.identification.prior", "N^2 s", "w0 > 0: weight of the nominal model as a prior, P0^-1 = diag(w0 / theta0^2); omitted: 1e-5"),
+    opt("controller.identification.prior", "N^2 s", "w0 > 0: weight of the nominal model as a prior, P0^-1 = diag(w0 / theta0^2) (composite: on the arms' parameters; its P0 on (M, J) is controller.gains.gamma0); omitted: 1e-5"),
     opt("controller.identification.gain", "1/s", "memory: kappa (T kappa < 2), drem: gamma (T gamma < 2); omitted: 20, 50; composite has none"),
     opt("controller.identification.tracking", "", "k_t >= 0: weight of the tracking term Y0^T s0 (composite, memory); omitted: 1"),
     opt("controller.identification.regressor", "-", "the motion W is computed along: \"measured\" (the default) or \"planned\" (free of sensor noise and lag, off by the tracking error)"),

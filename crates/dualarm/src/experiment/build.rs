@@ -124,7 +124,8 @@ impl Scenario {
                 }
             }
         }
-        let law = c.identification.identification(c.object_law, nominal, period)?;
+        let gamma0 = self.gains()?.gamma0;
+        let law = c.identification.identification(c.object_law, nominal, period)?.map(|l| l.with_tracking_gain(&gamma0));
         // a measured velocity that lags (filtered q̇, pose from the joints): the measured regression lags alike
         Ok(match (law, period, self.sensors.as_ref()) {
             (Some(l), Some(t), Some(s)) if l.regressor() == RegressorSource::Measured => Some(match s.velocity_lag_alpha(t) {

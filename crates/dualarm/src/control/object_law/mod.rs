@@ -317,6 +317,17 @@ impl Identification {
         self
     }
 
+    /// The same law with composite's initial least-squares gain on (M, J) set
+    /// to the paper's Γ₀ (eq. 17), `P₀⁻¹ = diag(1/Γ₀, w₀/θ₀,a²)` ([`composite`]):
+    /// the law starts as the paper's; the other laws are left as they are.
+    pub fn with_tracking_gain(mut self, gamma0: &Vector2<f64>) -> Self {
+        if self.law == ObjectLaw::Composite {
+            self.prior[0] = 1.0 / gamma0.x;
+            self.prior[1] = 1.0 / gamma0.y;
+        }
+        self
+    }
+
     /// p, the number of identified parameters.
     pub fn parameters(&self) -> usize {
         self.free.len()
