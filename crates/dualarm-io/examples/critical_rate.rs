@@ -1,5 +1,5 @@
 //! The predicted critical rate of a scenario's sampled loop
-//! (`dualarm::sampled_stability`; docs/digital-control.md#the-critical-rate):
+//! (`dualarm::sampled_stability`; docs/digital-control.md#why-about-175-hz):
 //! the lowest control rate at which eq. (19), linearised at every pose of the
 //! path, is stable, with the scenario's `sensors.delay` and
 //! `controller.discretization`.

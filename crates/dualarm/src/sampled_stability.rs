@@ -1,4 +1,4 @@
-//! The stability bound of the sampled loop (docs/digital-control.md#the-critical-rate):
+//! The stability bound of the sampled loop (docs/digital-control.md#why-about-175-hz):
 //! eq. (19) at a control period T under zero-order hold, linearised about a
 //! pose of the path, and the lowest rate at which it is stable.
 //!

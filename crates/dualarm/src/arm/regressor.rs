@@ -115,10 +115,7 @@ mod tests {
         let a = arm();
         let beta = a.base_parameters();
         let t = absolute_map();
-        for (q, qd) in [
-            (Vector3::new(2.9, -2.4, -0.5), Vector3::new(0.3, -1.1, 0.7)),
-            (Vector3::new(0.2, 1.7, 0.9), Vector3::new(-2.0, 0.4, 1.5)),
-        ] {
+        for (q, qd) in [(Vector3::new(2.9, -2.4, -0.5), Vector3::new(0.3, -1.1, 0.7)), (Vector3::new(0.2, 1.7, 0.9), Vector3::new(-2.0, 0.4, 1.5))] {
             let ang = LinkTrig::of(&q);
             let phid = t * qd;
             let h = a.mass_matrix(&q);

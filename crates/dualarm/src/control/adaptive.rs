@@ -139,7 +139,19 @@ impl AdaptiveController {
     pub fn new(model: DualArm, gains: Gains, variant: Variant, network: Option<NetworkPart>, object_model: bool) -> Self {
         let m = network.as_ref().map_or(0, |n| n.net.nodes());
         let squeeze = SqueezeLaw { mode: Squeeze::Off, friction: 1.0, margin: 0.0, half_width: 0.0, min_normal_force: 0.0, max_normal_force: f64::INFINITY };
-        Self { model, gains, variant, network, object_model, squeeze, update_law: UpdateLaw::default(), object_law: None, implicit_period: None, h: vec![0.0; m], planned: GraspKinematics::default() }
+        Self {
+            model,
+            gains,
+            variant,
+            network,
+            object_model,
+            squeeze,
+            update_law: UpdateLaw::default(),
+            object_law: None,
+            implicit_period: None,
+            h: vec![0.0; m],
+            planned: GraspKinematics::default(),
+        }
     }
 
     /// The same controller with σ̂₀ learnt by `law` ([`super::object_law`])
@@ -399,11 +411,8 @@ impl AdaptiveController {
                 Some(law) => {
                     // eq. (17)'s tracking term Y₀ᵀ s₀, then the law's rates for the torque it applies
                     let tracking = regressor(&z_ddot_r, gravity).transpose() * s0;
-                    let along = if law.regressor() == RegressorSource::Planned && planned_kinematics(&self.model, r, &mut self.planned) {
-                        &self.planned
-                    } else {
-                        kin
-                    };
+                    let along =
+                        if law.regressor() == RegressorSource::Planned && planned_kinematics(&self.model, r, &mut self.planned) { &self.planned } else { kin };
                     law.rates(&self.model, kin, along, &tau, &tracking, &g.gamma0, &state[nw..], &mut dstate[nw..]);
                     out.excitation = law.excitation(&state[nw..]);
                 }

@@ -1,5 +1,5 @@
 //! How a sampled controller discretises eq. (19) (`controller.discretization`;
-//! docs/digital-control.md#a-design-for-robot-rates).
+//! docs/digital-control.md#why-about-175-hz).
 //!
 //! * `euler` (the default): the continuous law evaluated at the sample t_k,
 //!   its torque held over the period, its states stepped by forward Euler.
@@ -89,7 +89,13 @@ pub fn object_gain(kin: &GraspKinematics, gains: &Gains) -> Matrix3<f64> {
 
 /// The feedback matrices `(D, P)` of the module docs and the controller's
 /// inertia model M_c, at `kin`; `sigma_hat` is σ̂₀ when eq. (19) has an object model.
-pub fn feedback_matrices(model: &DualArm, kin: &GraspKinematics, gains: &Gains, variant: Variant, sigma_hat: Option<Vector2<f64>>) -> (Matrix3<f64>, Matrix3<f64>, Matrix3<f64>) {
+pub fn feedback_matrices(
+    model: &DualArm,
+    kin: &GraspKinematics,
+    gains: &Gains,
+    variant: Variant,
+    sigma_hat: Option<Vector2<f64>>,
+) -> (Matrix3<f64>, Matrix3<f64>, Matrix3<f64>) {
     let arms = arms_inertia(model, kin);
     let m_f = if variant == Variant::Paper { arms + model.object.mass_matrix() } else { arms };
     let lambda = Matrix3::from_diagonal(&gains.lambda);

@@ -9,10 +9,10 @@ use crate::arm::{Arm, Link};
 use crate::closed_loop::ClosedLoop;
 use crate::control::adaptive::{AdaptiveController, NetworkPart};
 use crate::control::computed_torque::ComputedTorque;
-use crate::control::rbf::RbfNetwork;
-use crate::control::squeeze::{Squeeze, SqueezeLaw};
 use crate::control::discretization::Discretization;
 use crate::control::object_law::{Identification, ObjectLaw, RegressorSource};
+use crate::control::rbf::RbfNetwork;
+use crate::control::squeeze::{Squeeze, SqueezeLaw};
 use crate::control::update_law::UpdateLaw;
 use crate::control::{Gains, Passive};
 use crate::error::{finite, positive, ParamError, SimError};
@@ -111,7 +111,10 @@ impl Scenario {
                 return Err(ParamError::new(
                     "controller.object_law",
                     format!("\"{}\"", ObjectLaw::ALL[c.object_law as usize]),
-                    format!("\"paper\" for controller.kind = \"{}\", which has no object model (paper and paper-no-nn do)", ControllerKind::ALL[c.kind as usize]),
+                    format!(
+                        "\"paper\" for controller.kind = \"{}\", which has no object model (paper and paper-no-nn do)",
+                        ControllerKind::ALL[c.kind as usize]
+                    ),
                 ));
             }
             for (given, key) in [(c.adaptation.sigma0_min.is_some(), "sigma0_min"), (c.adaptation.sigma0_max.is_some(), "sigma0_max")] {
@@ -146,13 +149,20 @@ impl Scenario {
         }
         let name = format!("\"{}\"", Discretization::ALL[d as usize]);
         if period.is_none() {
-            return Err(ParamError::new("controller.discretization", name, "\"euler\" without controller.rate (a discretisation is a design of the sampled loop)"));
+            return Err(ParamError::new(
+                "controller.discretization",
+                name,
+                "\"euler\" without controller.rate (a discretisation is a design of the sampled loop)",
+            ));
         }
         if !matches!(c.kind, ControllerKind::Paper | ControllerKind::PaperNoNn | ControllerKind::Eq14) {
             return Err(ParamError::new(
                 "controller.discretization",
                 name,
-                format!("\"euler\" for controller.kind = \"{}\" (the designs discretise eq. 19 and its reductions paper, paper-no-nn, eq14)", ControllerKind::ALL[c.kind as usize]),
+                format!(
+                    "\"euler\" for controller.kind = \"{}\" (the designs discretise eq. 19 and its reductions paper, paper-no-nn, eq14)",
+                    ControllerKind::ALL[c.kind as usize]
+                ),
             ));
         }
         Ok(d)
@@ -334,9 +344,9 @@ impl Scenario {
         let controller = match self.controller.kind {
             ControllerKind::Paper => adaptive(Some(network()?)),
             ControllerKind::PaperNoNn => adaptive(None),
-            ControllerKind::Eq14 => {
-                AnyController::Adaptive(AdaptiveController::new(nominal.clone(), gains, variant, None, false).with_discretization(design, period.unwrap_or(0.0)))
-            }
+            ControllerKind::Eq14 => AnyController::Adaptive(
+                AdaptiveController::new(nominal.clone(), gains, variant, None, false).with_discretization(design, period.unwrap_or(0.0)),
+            ),
             ControllerKind::ComputedTorque => AnyController::ComputedTorque(ComputedTorque::new(model.clone(), gains)),
             ControllerKind::Passive => AnyController::Passive(Passive),
         };

@@ -184,7 +184,11 @@ impl IdentificationSpec {
         const K: &str = "controller.identification";
         if law.is_paper() {
             if !self.is_empty() {
-                return Err(ParamError::new(K, "(given)", "controller.object_law = \"composite\", \"memory\" or \"drem\" (the paper's law has no identification settings)"));
+                return Err(ParamError::new(
+                    K,
+                    "(given)",
+                    "controller.object_law = \"composite\", \"memory\" or \"drem\" (the paper's law has no identification settings)",
+                ));
             }
             return Ok(None);
         }
@@ -229,19 +233,32 @@ impl IdentificationSpec {
         let gain = match law {
             ObjectLaw::Composite => {
                 if let Some(g) = self.gain {
-                    return Err(ParamError::new(format!("{K}.gain"), g, "no gain for object_law = \"composite\" (its least-squares gain is set by prior); used by memory and drem"));
+                    return Err(ParamError::new(
+                        format!("{K}.gain"),
+                        g,
+                        "no gain for object_law = \"composite\" (its least-squares gain is set by prior); used by memory and drem",
+                    ));
                 }
                 0.0
             }
-            ObjectLaw::Memory => {
-                ranged("gain", self.gain.unwrap_or(DEFAULT_MEMORY_GAIN), (0.0, true), euler(2.0, 1.0, 1e4), "1/s", &period_note(" (the memory's Euler step needs T κ < 2)"))?
-            }
+            ObjectLaw::Memory => ranged(
+                "gain",
+                self.gain.unwrap_or(DEFAULT_MEMORY_GAIN),
+                (0.0, true),
+                euler(2.0, 1.0, 1e4),
+                "1/s",
+                &period_note(" (the memory's Euler step needs T κ < 2)"),
+            )?,
             ObjectLaw::Drem => ranged("gain", self.gain.unwrap_or(DEFAULT_DREM_GAIN), (0.0, true), euler(2.0, 1.0, 1e4), "1/s", &period_note(" (T γ < 2)"))?,
             ObjectLaw::Paper => unreachable!("handled above"),
         };
         let tracking = match (law, self.tracking) {
             (ObjectLaw::Drem, Some(k)) => {
-                return Err(ParamError::new(format!("{K}.tracking"), k, "no tracking term for object_law = \"drem\" (a pure estimator); used by composite and memory"))
+                return Err(ParamError::new(
+                    format!("{K}.tracking"),
+                    k,
+                    "no tracking term for object_law = \"drem\" (a pure estimator); used by composite and memory",
+                ))
             }
             (_, k) => ranged("tracking", k.unwrap_or(1.0), (0.0, false), (1e6, false), "", "")?,
         };
