@@ -24,7 +24,7 @@ pub fn solve_spd(a: &[f64], n: usize, ridge: f64, b: &mut [f64], k: usize) -> us
             }
             if i == j {
                 // the tolerance: rounding of the sums above, relative to the diagonal
-                if dropped[i] || !(s > 1e-13 * (a[i * n + i].abs() + ridge)) || !s.is_finite() {
+                if dropped[i] || s <= 1e-13 * (a[i * n + i].abs() + ridge) || !s.is_finite() {
                     dropped[i] = true;
                     count += 1;
                     l[i * MAX + i] = 1.0;
