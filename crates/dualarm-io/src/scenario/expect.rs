@@ -40,6 +40,10 @@ pub fn is_internal(message: &str) -> bool {
 pub fn describe(path: &KeyPath, value: &Value, message: &str, reference: &Value) -> String {
     let message = message.trim();
     let Some(expected) = expected(path, reference) else {
+        // an optional key the reference leaves out (controller.object_law): its names all the same
+        if let (Value::String(_), Some(names)) = (value, names_of(path, reference)) {
+            return format!("unknown value; expected one of: {names}");
+        }
         return if is_internal(message) { "a value of another type is expected here (`dualarm keys` lists every key)".into() } else { message.into() };
     };
     if let (Value::String(_), Expected::Names(names)) = (value, &expected) {
@@ -167,6 +171,11 @@ mod tests {
         assert!(!m.contains("u64"), "{m}");
         let m = words("controller.squeeze", Value::Boolean(true), "invalid type: boolean `true`, expected ...");
         assert!(m.contains("\"auto-forces\"") && m.contains("internal force"), "{m}");
+        // optional keys the reference leaves out name their values too
+        let m = words("controller.object_law", Value::String("ls".into()), "unknown variant `ls`, expected one of ...");
+        assert_eq!(m, "unknown value; expected one of: paper, composite, memory, drem");
+        let m = words("controller.identification.arms", Value::String("links".into()), "unknown variant `links`, expected one of ...");
+        assert_eq!(m, "unknown value; expected one of: nominal, scale, proximal, all");
     }
 
     #[test]
