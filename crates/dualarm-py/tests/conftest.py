@@ -25,7 +25,7 @@ def cli():
 
 def read_csv(path):
     """timeseries.csv as (columns, dict of lists of floats): every value parsed
-    exactly as printed (Rust's shortest round-trip form, `inf` and `NaN` included)."""
+    exactly as printed (the shortest round-trip form, `inf` and `NaN` included)."""
     lines = pathlib.Path(path).read_text().splitlines()
     names = lines[0].split(",")
     cols = {n: [] for n in names}

@@ -6,6 +6,7 @@ import json
 import pickle
 import threading
 import time
+from decimal import Decimal, localcontext
 
 import numpy as np
 import pytest
@@ -17,15 +18,29 @@ PARTIAL = 'name = "partial"\n[object]\nmass = 2.0\n\n[sim]\ninitial_offset = [0.
 SETS = [("controller.kind", "eq14"), ("sim.duration", 0.5), ("controller.gains.ks", [20, 20, 20, 15, 15, 15])]
 
 
+def printed_time(t, step):
+    """The `t` column's value for the simulation's time t = k * step: the
+    double nearest the exact decimal k x step (README, *Output files*)."""
+    k = round(t / step)
+    assert k * step == t, (t, step)
+    with localcontext() as c:
+        c.prec = 60
+        return float(Decimal(k) * Decimal(repr(step)))
+
+
 def assert_run_equals_csv(run, csv_path):
     names, cols = read_csv(csv_path)
     assert names == dualarm.columns() == list(run.timeseries)
     ts = run.timeseries
+    step = run.summary["dt"]
     for n in names:
         got = ts[n]
         assert got.dtype == np.float64 and got.shape == (len(cols[n]),), n
-        bad = [k for k, (a, b) in enumerate(zip(got.tolist(), cols[n])) if not same(a, b)]
-        assert not bad, f"column {n} differs at rows {bad[:5]}: {got[bad[0]]!r} vs {cols[n][bad[0]]!r}"
+        want = [printed_time(t, step) for t in got.tolist()] if n == "t" else got.tolist()
+        bad = [k for k, (a, b) in enumerate(zip(want, cols[n])) if not same(a, b)]
+        assert not bad, f"column {n} differs at rows {bad[:5]}: {want[bad[0]]!r} vs {cols[n][bad[0]]!r}"
+    # the printed time is the decimal, not the simulation's double (0.009, not 0.009000000000000001)
+    assert any(a != b for a, b in zip(ts["t"].tolist(), cols["t"]))
 
 
 def assert_summary_equals_json(run, path):

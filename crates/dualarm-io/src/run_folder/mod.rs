@@ -22,6 +22,7 @@
 //! ```
 
 mod digest;
+pub mod number;
 mod summary;
 pub mod table;
 mod timeseries;
@@ -147,7 +148,7 @@ impl RunWriter {
         let text = crate::reference::to_toml(scenario);
         crate::folder::write_atomic(staged.path(), SCENARIO_FILE, |w| w.write_all(text.as_bytes()))?;
         let csv = staged.path().join(TIMESERIES_FILE);
-        let rows = TimeseriesWriter::create(&csv).map_err(|source| OutputError { path: csv, source })?;
+        let rows = TimeseriesWriter::create(&csv, Some(ex.control_period())).map_err(|source| OutputError { path: csv, source })?;
         Ok(Self {
             staged,
             scenario: scenario.clone(),

@@ -1,52 +1,69 @@
 //! `timeseries.csv` written as the run goes: the header
-//! [`dualarm::record::COLUMNS`] names, then one row per recorded sample, each value
-//! in Rust's shortest round-trip `{}` form (the same scenario gives the same
-//! bytes). Rows go to disk through a buffer: memory does not grow with the run.
+//! [`dualarm::record::COLUMNS`] names, then one row per recorded sample, each
+//! value in its shortest round-trip form and the time as the step count times
+//! the step ([`super::number`]; the same scenario gives the same bytes). Rows
+//! are formatted straight into one buffer, which goes to disk (and into the
+//! file's digest) whenever it fills: memory does not grow with the run.
 
 use std::fs::File;
-use std::io::{BufWriter, Write};
+use std::io::Write;
 use std::path::Path;
 
 use dualarm::record::{column_names, Sample};
 
 use super::digest::{Digest, FileDigest};
+use super::number::{write_f64, StepTime};
+
+/// Bytes gathered before they go to disk.
+const BUFFER: usize = 1 << 16;
+/// Room one row may take (71 values of at most 24 bytes, and the separators).
+const ROW_ROOM: usize = 4096;
 
 /// A `timeseries.csv` being written.
 #[derive(Debug)]
 pub struct TimeseriesWriter {
-    out: BufWriter<File>,
-    line: Vec<u8>,
+    file: File,
+    buf: Vec<u8>,
     digest: Digest,
     rows: usize,
+    clock: Option<StepTime>,
 }
 
 impl TimeseriesWriter {
-    /// Creates `path` and writes the header.
-    pub fn create(path: &Path) -> std::io::Result<Self> {
-        let mut w = Self { out: BufWriter::with_capacity(1 << 16, File::create(path)?), line: Vec::with_capacity(2048), digest: Digest::new(), rows: 0 };
-        w.line.extend_from_slice(column_names().collect::<Vec<_>>().join(",").as_bytes());
-        w.line.push(b'\n');
-        w.flush_line()?;
+    /// Creates `path` and writes the header; `step` is the time between
+    /// samples before recording, s (`sim.dt`, or the control period: the `t`
+    /// column prints `k × step`; None or a step that is not positive: `t` as any value).
+    pub fn create(path: &Path, step: Option<f64>) -> std::io::Result<Self> {
+        let mut w =
+            Self { file: File::create(path)?, buf: Vec::with_capacity(BUFFER + ROW_ROOM), digest: Digest::new(), rows: 0, clock: step.and_then(StepTime::new) };
+        w.buf.extend_from_slice(column_names().collect::<Vec<_>>().join(",").as_bytes());
+        w.buf.push(b'\n');
         Ok(w)
     }
 
     /// Appends one row.
     pub fn write(&mut self, s: &Sample) -> std::io::Result<()> {
-        for (i, v) in s.0.iter().enumerate() {
-            if i > 0 {
-                self.line.push(b',');
-            }
-            write!(self.line, "{v}")?;
+        let (t, rest) = s.0.split_first().expect("a sample has a time");
+        match &self.clock {
+            Some(c) => c.write(&mut self.buf, *t),
+            None => write_f64(&mut self.buf, *t),
         }
-        self.line.push(b'\n');
+        for v in rest {
+            self.buf.push(b',');
+            write_f64(&mut self.buf, *v);
+        }
+        self.buf.push(b'\n');
         self.rows += 1;
-        self.flush_line()
+        if self.buf.len() >= BUFFER {
+            self.flush_buffer()?;
+        }
+        Ok(())
     }
 
-    fn flush_line(&mut self) -> std::io::Result<()> {
-        self.digest.update(&self.line);
-        self.out.write_all(&self.line)?;
-        self.line.clear();
+    fn flush_buffer(&mut self) -> std::io::Result<()> {
+        self.digest.update(&self.buf);
+        self.file.write_all(&self.buf)?;
+        self.buf.clear();
         Ok(())
     }
 
@@ -56,9 +73,9 @@ impl TimeseriesWriter {
     }
 
     /// Flushes to disk; the file's size and digest.
-    pub fn finish(self) -> std::io::Result<FileDigest> {
-        let digest = self.digest.finish();
-        self.out.into_inner().map_err(|e| e.into_error())?.sync_all()?;
-        Ok(digest)
+    pub fn finish(mut self) -> std::io::Result<FileDigest> {
+        self.flush_buffer()?;
+        self.file.sync_all()?;
+        Ok(self.digest.finish())
     }
 }

@@ -24,16 +24,16 @@ pub fn verify(dir: &Path) -> Result<(), String> {
     let run = doc.get("run_id").and_then(|v| v.as_str()).unwrap_or("?");
     for (name, want) in &files {
         let file = dir.join(name);
-        let got = of_file(&file).map_err(|e| format!("{} lists {name} of run {run}, which cannot be read: {e}", path.display()))?;
+        let got = of_file(&file, want).map_err(|e| format!("{} lists {name} of run {run}, which cannot be read: {e}", path.display()))?;
         if &got != want {
             return Err(format!(
                 "{} is not the file of run {run} that {} describes ({} bytes, digest {}; expected {} bytes, digest {}): the folder mixes files of different runs",
                 file.display(),
                 SUMMARY_FILE,
                 got.bytes,
-                got.fnv1a64,
+                got.text(),
                 want.bytes,
-                want.fnv1a64
+                want.text()
             ));
         }
     }
