@@ -9,7 +9,8 @@ Runs, interleaved round by round so both see the same load:
   --no-plots`, whose time includes writing the CSV rows; on the reference scenario (rigid grasp,
   the paper's controller at every RK4 stage, 1 ms) and on the pad plant's
   reference (plant.kind = "friction", controller.squeeze = "auto") with RK4 at
-  1e-4 s and with ROS2 at 5e-4 s, every run recorded once per millisecond
+  1e-4 s, with ROS2 at 5e-4 s and with ROSW (sim.integrator = "rosw": its
+  sub-steps chosen by its error estimate), every run recorded once per millisecond
   (sim.record_every); the time is the run's own simulation time
   (summary.json's wall_time_s: the stepping loop with the samples kept, not
   the process start or the CSV writing);
@@ -167,6 +168,7 @@ def main():
         # writing the CSV rows would cost more than simulating them)
         "ours: pad plant, squeeze=auto, RK4 1e-4 s": pad + ["sim.dt=1e-4", "sim.record_every=10"],
         "ours: pad plant, squeeze=auto, ROS2 5e-4 s": pad + ["sim.dt=5e-4", "sim.integrator=\"ros2\"", "sim.record_every=2"],
+        "ours: pad plant, squeeze=auto, ROSW (error-controlled), samples 1 ms": pad + ["sim.integrator=\"rosw\""],
     }
     times = {k: [] for k in ours_cases}
     times["mujoco: rigid (2 welds), RK4 1 ms, plant only"] = []
@@ -192,7 +194,7 @@ def main():
     mp = med["mujoco: pads (box contacts), implicitfast 1 ms, plant only"]
     keys = list(ours_cases)
     print(f"ratio MuJoCo rigid / ours reference: {mr / med[keys[0]]:.1f}x")
-    print(f"ratio MuJoCo pads / ours pad RK4: {mp / med[keys[1]]:.2f}x; / ours pad ROS2: {mp / med[keys[2]]:.2f}x")
+    print(f"ratio MuJoCo pads / ours pad RK4: {mp / med[keys[1]]:.2f}x; / ours pad ROS2: {mp / med[keys[2]]:.2f}x; / ours pad ROSW: {mp / med[keys[3]]:.2f}x")
 
 
 if __name__ == "__main__":

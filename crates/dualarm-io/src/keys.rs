@@ -94,7 +94,7 @@ pub const KEYS: &[Key] = &[
     Key {
         path: "sim.integrator",
         unit: "-",
-        meaning: "\"rk4\" (explicit, the default) or \"ros2\" (linearly implicit in the pad contact forces, 2nd order; docs/benchmarks.md)",
+        meaning: "\"rk4\" (explicit, the default), \"ros2\" (linearly implicit in the pad contact forces, 2nd order) or \"rosw\" (Rosenbrock-W ROS34PW2, 3rd order, error-controlled sub-steps inside each step; on the pads within 1e-6 m of fine RK4; docs/benchmarks.md)",
         optional: true,
     },
     opt("sim.seed", "", "seed of every noise stream (counter-based: sample k of stream s depends on (seed, s, k) only); omitted: 0"),

@@ -28,10 +28,10 @@ fn bench(c: &mut Criterion<common::Clock>) {
     });
     let AnyController::Adaptive(adaptive) = &mut sys.controller else { panic!("the reference controller is the adaptive one") };
     let mut stages = FactoredStages::new(adaptive.network().map_or(0, |n| n.nodes()));
-    adaptive.control_factored(&kin, &r, &xc, &mut dstate, &mut stages, 0, 0.0);
+    adaptive.control_factored(&kin, &r, &xc, &mut dstate, &mut stages, 0, &[0.0; 4]);
     c.bench_function("control_step/paper_factored_stage", |b| {
         b.iter(|| {
-            let out = adaptive.control_factored(black_box(&kin), black_box(&r), black_box(&xc), &mut dstate, &mut stages, 1, 5e-4);
+            let out = adaptive.control_factored(black_box(&kin), black_box(&r), black_box(&xc), &mut dstate, &mut stages, 1, &[5e-4, 0.0, 0.0, 0.0]);
             black_box(out)
         })
     });

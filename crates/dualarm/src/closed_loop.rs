@@ -6,7 +6,7 @@
 use crate::control::{ControlOutputs, Controller};
 use crate::error::SimError;
 use crate::model::GraspKinematics;
-use crate::plant::stiff::StiffSolve;
+use crate::plant::stiff::{StiffForces, StiffSolve};
 use crate::plant::{Plant, PlantOutputs};
 use crate::sim::{LinearlyImplicit, System};
 use crate::trajectory::{Path, Reference};
@@ -42,13 +42,15 @@ pub struct ClosedLoop<P, C> {
     last_valid: bool,
     /// The factorised stiff part of the plant for a linearly implicit step (None: J = 0).
     stiff: Option<StiffSolve>,
+    /// The stiff forces J was made of, and the g of `stiff` (None: not prepared yet).
+    stiff_forces: Option<(Option<StiffForces>, f64)>,
 }
 
 impl<P: Plant, C: Controller> ClosedLoop<P, C> {
     /// Connects `plant`, `controller` and `trajectory`.
     pub fn new(plant: P, controller: C, trajectory: impl Into<Path>) -> Self {
         let plant_dim = plant.state_dim();
-        Self { plant, controller, trajectory: trajectory.into(), plant_dim, last: StepOutputs::default(), last_valid: false, stiff: None }
+        Self { plant, controller, trajectory: trajectory.into(), plant_dim, last: StepOutputs::default(), last_valid: false, stiff: None, stiff_forces: None }
     }
 
     /// Length of the plant's part of the state.
@@ -123,7 +125,9 @@ impl<P: Plant, C: Controller> System for ClosedLoop<P, C> {
 /// controller's states and its feedback are treated explicitly.
 impl<P: Plant, C: Controller> LinearlyImplicit for ClosedLoop<P, C> {
     fn prepare_implicit(&mut self, _t: f64, x: &[f64], g: f64) -> Result<(), SimError> {
-        self.stiff = self.plant.stiff_forces(&x[..self.plant_dim]).and_then(|f| f.factorise(g));
+        let forces = self.plant.stiff_forces(&x[..self.plant_dim]);
+        self.stiff = forces.and_then(|f| f.factorise(g));
+        self.stiff_forces = Some((forces, g));
         Ok(())
     }
 
@@ -131,5 +135,26 @@ impl<P: Plant, C: Controller> LinearlyImplicit for ClosedLoop<P, C> {
         if let Some(s) = &self.stiff {
             s.solve(&mut f[..self.plant_dim]);
         }
+    }
+
+    fn refactorise(&mut self, g: f64) -> Result<bool, SimError> {
+        match &mut self.stiff_forces {
+            None => Ok(false),
+            Some((_, last)) if *last == g => Ok(true),
+            Some((forces, last)) => {
+                self.stiff = forces.and_then(|f| f.factorise(g));
+                *last = g;
+                Ok(true)
+            }
+        }
+    }
+
+    /// The plant's entries as the plant scales them ([`Plant::error_scale`]);
+    /// the controller's states are left out (slow next to the pads, and Ŵ is
+    /// carried in factored form by the stepper that uses this).
+    fn error_scale(&self, scale: &mut [f64]) {
+        let (p, c) = scale.split_at_mut(self.plant_dim);
+        self.plant.error_scale(p);
+        c.fill(0.0);
     }
 }

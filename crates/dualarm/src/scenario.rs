@@ -330,8 +330,11 @@ pub struct SimSpec {
     /// omitted: every step. The summary's figures cover every step whatever k.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub record_every: Option<u64>,
-    /// The integrator: "rk4" (classical Runge–Kutta, explicit) or "ros2" (linearly
-    /// implicit in the pad plant's contact forces, second order). ("rk4")
+    /// The integrator: "rk4" (classical Runge–Kutta, explicit), "ros2" (linearly
+    /// implicit in the pad plant's contact forces, second order) or "rosw"
+    /// (the Rosenbrock-W method ROS34PW2, third order, the contact forces in
+    /// its implicit part, sub-steps chosen by its error estimate inside each
+    /// step). ("rk4")
     #[serde(default, skip_serializing_if = "crate::sim::Integrator::is_rk4")]
     pub integrator: crate::sim::Integrator,
     /// Seed of every noise stream (sensors); absent: 0.

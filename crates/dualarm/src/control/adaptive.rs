@@ -79,8 +79,8 @@ pub struct AdaptiveController {
 enum WeightRate<'a> {
     /// Ŵ as given; its rate written into the state rate.
     Full,
-    /// RK4 stage `stage` in factored form: Ŵ_n + `shift` K_{stage−1}; the rate kept in `stages`.
-    Factored { stages: &'a mut FactoredStages, stage: usize, shift: f64 },
+    /// Stage `stage` of a step in factored form: Ŵ_n + Σ_{k<stage} `shifts[k]` K_k; the rate kept in `stages`.
+    Factored { stages: &'a mut FactoredStages, stage: usize, shifts: &'a [f64; 4] },
 }
 
 /// The rates of Ŵ at the four stages of one RK4 step in factored form
@@ -110,6 +110,12 @@ impl FactoredStages {
     /// kept at its four stages: `Ŵ ← Ŵ + dt/6 (K₁ + 2 (K₂ + K₃) + K₄)`.
     pub fn advance(&self, net: &RbfNetwork, w: &mut [f64], dt: f64) {
         net.advance_rk4(w, &self.h, &self.xi, dt);
+    }
+
+    /// `Ŵ ← Ŵ + Σ_k weights[k] K_k` from the rates kept at the stages (a
+    /// Rosenbrock-W step's update of the weights, which it treats explicitly).
+    pub fn advance_combination(&self, net: &RbfNetwork, w: &mut [f64], weights: &[f64; 4]) {
+        net.advance_combination(w, &self.h, &self.xi, weights);
     }
 }
 
@@ -166,12 +172,13 @@ impl AdaptiveController {
         self.network.is_some() && self.update_law.is_paper()
     }
 
-    /// [`Controller::control`] at RK4 stage `stage` (0–3) with the weights in
-    /// factored form: `state[..weight_count()]` holds Ŵ_n, the weights at the
-    /// start of the step, and the stage's weights are `Ŵ_n + shift K_{stage−1}`
-    /// with the rate kept in `stages` at the previous stage (shift 0 at stage 0).
-    /// Keeps this stage's rate in `stages` and writes `dstate` beyond the weights
-    /// only. Only where [`AdaptiveController::weights_rank_one`].
+    /// [`Controller::control`] at stage `stage` (0–3) of a step with the
+    /// weights in factored form: `state[..weight_count()]` holds Ŵ_n, the
+    /// weights at the start of the step, and the stage's weights are
+    /// `Ŵ_n + Σ_{k<stage} shifts[k] K_k` with the rates K_k kept in `stages`
+    /// at the earlier stages (RK4: only `shifts[stage − 1]`, c dt). Keeps this
+    /// stage's rate in `stages` and writes `dstate` beyond the weights only.
+    /// Only where [`AdaptiveController::weights_rank_one`].
     pub fn control_factored(
         &mut self,
         kin: &GraspKinematics,
@@ -180,10 +187,10 @@ impl AdaptiveController {
         dstate: &mut [f64],
         stages: &mut FactoredStages,
         stage: usize,
-        shift: f64,
+        shifts: &[f64; 4],
     ) -> ControlOutputs {
         debug_assert!(self.weights_rank_one() && stage < 4);
-        self.evaluate(kin, r, state, dstate, WeightRate::Factored { stages, stage, shift })
+        self.evaluate(kin, r, state, dstate, WeightRate::Factored { stages, stage, shifts })
     }
 }
 
@@ -250,16 +257,18 @@ impl AdaptiveController {
                         self.update_law.weight_rate(w_hat, &mut dstate[..nw], n.net.rate(), xi.norm(), err.s.norm());
                     }
                 }
-                WeightRate::Factored { stages, stage, shift } => {
-                    // (Ŵ_n + shift Γ h' ξ'ᵀ)ᵀ h = Ŵ_nᵀ h + shift Γ (h'·h) ξ'
+                WeightRate::Factored { stages, stage, shifts } => {
+                    // (Ŵ_n + Σ s_k Γ h_k ξ_kᵀ)ᵀ h = Ŵ_nᵀ h + Σ s_k Γ (h_k·h) ξ_k
                     let m = n.net.nodes();
                     let (before, this) = stages.h.split_at_mut(stage * m);
                     let h = &mut this[..m];
                     n.net.activations(&x, h);
                     tau += n.net.output(w_hat, h);
-                    if stage > 0 {
-                        let c = shift * n.net.rate() * n.net.activation_dot(&before[(stage - 1) * m..], h);
-                        tau += stages.xi[stage - 1] * c;
+                    for k in 0..stage {
+                        if shifts[k] != 0.0 {
+                            let c = shifts[k] * n.net.rate() * n.net.activation_dot(&before[k * m..], h);
+                            tau += stages.xi[k] * c;
+                        }
                     }
                     stages.xi[stage] = xi;
                 }

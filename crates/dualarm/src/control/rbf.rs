@@ -184,6 +184,25 @@ impl RbfNetwork {
         }
     }
 
+    /// `Ŵ ← Ŵ + Σ_k weights[k] Γ h_k ξ_kᵀ` from four rank-one stage rates
+    /// (`h` as in [`RbfNetwork::advance_rk4`]; a zero weight skips its stage).
+    pub fn advance_combination(&self, w_hat: &mut [f64], h: &[f64], xi: &[Vector6<f64>; 4], weights: &[f64; 4]) {
+        let m = self.nodes;
+        for (k, (&wk, xi)) in weights.iter().zip(xi).enumerate() {
+            if wk == 0.0 {
+                continue;
+            }
+            let g = wk * self.rate;
+            let xi: [f64; OUTPUTS] = (*xi).into();
+            for (row, hj) in w_hat.chunks_exact_mut(OUTPUTS).zip(&h[k * m..(k + 1) * m]) {
+                let c = g * hj;
+                for (r, x) in row.iter_mut().zip(&xi) {
+                    *r += c * x;
+                }
+            }
+        }
+    }
+
     /// `h · h'`, the dot product of two activation vectors (m each), in four
     /// independent partial sums.
     pub fn activation_dot(&self, h: &[f64], h2: &[f64]) -> f64 {

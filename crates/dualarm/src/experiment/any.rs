@@ -49,6 +49,12 @@ impl Plant for AnyPlant {
             AnyPlant::Pads(p) => p.stiff_forces(x),
         }
     }
+    fn error_scale(&self, scale: &mut [f64]) {
+        match self {
+            AnyPlant::Rigid(p) => p.error_scale(scale),
+            AnyPlant::Pads(p) => p.error_scale(scale),
+        }
+    }
     fn derivative(&self, t: f64, x: &[f64], kin: &GraspKinematics, tau: &Vector6<f64>, dxdt: &mut [f64], out: &mut PlantOutputs) -> Result<(), SimError> {
         match self {
             AnyPlant::Rigid(p) => p.derivative(t, x, kin, tau, dxdt, out),

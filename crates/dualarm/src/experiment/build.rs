@@ -274,11 +274,11 @@ impl Scenario {
         let xp0 = &x0[..system.plant_dim()];
         let (bound, suggested) = match (&system.plant, sim.integrator) {
             (AnyPlant::Pads(p), Integrator::Rk4) => (Some(p.stable_step(xp0)), Some(p.suggested_step(Integrator::Rk4, xp0))),
-            (AnyPlant::Pads(p), Integrator::Ros2) => (None, Some(p.suggested_step(Integrator::Ros2, xp0))),
+            (AnyPlant::Pads(p), i) => (None, Some(p.suggested_step(i, xp0))),
             (AnyPlant::Rigid(_), _) => (None, None),
         };
         if period.is_some() && sim.integrator != Integrator::Rk4 {
-            return Err(ParamError::new("sim.integrator", "ros2", "\"rk4\" with controller.rate (the sampled loop's plant sub-steps are RK4)").into());
+            return Err(ParamError::new("sim.integrator", sim.integrator.name(), "\"rk4\" with controller.rate (the sampled loop's plant sub-steps are RK4)").into());
         }
         let step = choose_step(sim.dt, period, bound, suggested)?;
         let mut scenario = self.clone();

@@ -36,7 +36,7 @@ pub struct FactoredRk4 {
 }
 
 /// The adaptive controller of `system` when its weights' rate is rank one.
-fn rank_one(system: &Loop) -> Option<&AdaptiveController> {
+pub(super) fn rank_one(system: &Loop) -> Option<&AdaptiveController> {
     match &system.controller {
         AnyController::Adaptive(c) if c.weights_rank_one() => Some(c),
         _ => None,
@@ -67,7 +67,7 @@ impl FactoredRk4 {
     pub fn step_observed<O: Observer<Loop>>(&mut self, system: &mut Loop, t: f64, x: &mut [f64], dt: f64, observer: &mut O) -> Result<(), SimError> {
         debug_assert_eq!(x.len(), self.k1.len());
         let (a, b) = (self.weights.start, self.weights.end);
-        stage(&mut self.stages, system, t, x, &mut self.k1, 0, 0.0)?;
+        stage(&mut self.stages, system, t, x, &mut self.k1, 0, &[0.0; 4])?;
         observer.observe(t, x, system);
         let h2 = 0.5 * dt;
         // the stage state holds Ŵ_n throughout
@@ -77,11 +77,11 @@ impl FactoredRk4 {
             axpy(&mut out[b..], &x[b..], h, &k[b..]);
         };
         outside(&mut self.tmp, x, h2, &self.k1);
-        stage(&mut self.stages, system, t + h2, &self.tmp, &mut self.k2, 1, h2)?;
+        stage(&mut self.stages, system, t + h2, &self.tmp, &mut self.k2, 1, &[h2, 0.0, 0.0, 0.0])?;
         outside(&mut self.tmp, x, h2, &self.k2);
-        stage(&mut self.stages, system, t + h2, &self.tmp, &mut self.k3, 2, h2)?;
+        stage(&mut self.stages, system, t + h2, &self.tmp, &mut self.k3, 2, &[0.0, h2, 0.0, 0.0])?;
         outside(&mut self.tmp, x, dt, &self.k3);
-        stage(&mut self.stages, system, t + dt, &self.tmp, &mut self.k4, 3, dt)?;
+        stage(&mut self.stages, system, t + dt, &self.tmp, &mut self.k4, 3, &[0.0, 0.0, dt, 0.0])?;
         let h6 = dt / 6.0;
         combine(&mut x[..a], h6, &self.k1[..a], &self.k2[..a], &self.k3[..a], &self.k4[..a]);
         combine(&mut x[b..], h6, &self.k1[b..], &self.k2[b..], &self.k3[b..], &self.k4[b..]);
@@ -105,11 +105,13 @@ impl FactoredRk4 {
     }
 }
 
-/// One evaluation at RK4 stage `index` with the stage's weights
-/// `Ŵ_n + shift K_{index−1}` (x's weights hold Ŵ_n); this stage's rate kept in `stages`.
-fn stage(stages: &mut FactoredStages, system: &mut Loop, t: f64, x: &[f64], dxdt: &mut [f64], index: usize, shift: f64) -> Result<(), SimError> {
+/// One evaluation at stage `index` of a step with the stage's weights
+/// `Ŵ_n + Σ_k shifts[k] K_k` (x's weights hold Ŵ_n); this stage's rate kept
+/// in `stages`. Shared by the factored steppers (RK4 here, Rosenbrock-W in
+/// [`super::factored_rosw`]).
+pub(super) fn stage(stages: &mut FactoredStages, system: &mut Loop, t: f64, x: &[f64], dxdt: &mut [f64], index: usize, shifts: &[f64; 4]) -> Result<(), SimError> {
     let held = system.evaluate_with(t, x, dxdt, |c, kin, r, xc, dxc| match c {
-        AnyController::Adaptive(a) => a.control_factored(kin, r, xc, dxc, stages, index, shift),
+        AnyController::Adaptive(a) => a.control_factored(kin, r, xc, dxc, stages, index, shifts),
         // FactoredRk4::new admits the adaptive controller alone
         _ => unreachable!("FactoredRk4 steps the adaptive controller's loop only"),
     })?;

@@ -4,10 +4,12 @@
 mod any;
 mod build;
 mod factored_rk4;
+mod factored_rosw;
 
 pub use any::{AnyController, AnyPlant, DigitalLoop, Loop};
 pub use build::BuildError;
 pub use factored_rk4::FactoredRk4;
+pub use factored_rosw::FactoredRosW;
 
 use nalgebra::Vector3;
 
@@ -73,6 +75,10 @@ impl Experiment {
                 // the paper's network law: Ŵ in factored form, the same RK4 rounded differently
                 (Integrator::Rk4, Some(mut rk)) => rk.simulate(&mut self.system, &mut x, 0.0, self.dt, self.steps, observer),
                 (Integrator::Rk4, None) => simulate(&mut self.system, &mut x, 0.0, self.dt, self.steps, observer),
+                (Integrator::Rosw, _) => match FactoredRosW::new(&self.system) {
+                    Some(mut w) => w.simulate(&mut self.system, &mut x, 0.0, self.dt, self.steps, observer),
+                    None => simulate_with(Integrator::Rosw, &mut self.system, &mut x, 0.0, self.dt, self.steps, observer),
+                },
                 (integrator, _) => simulate_with(integrator, &mut self.system, &mut x, 0.0, self.dt, self.steps, observer),
             },
             Some(d) => {

@@ -88,6 +88,13 @@ pub trait Plant {
     fn stiff_forces(&self, _x: &[f64]) -> Option<stiff::StiffForces> {
         None
     }
+    /// The size of each state entry's local error an error-controlled step
+    /// compares with its tolerance ([`crate::sim::rosenbrock_w::TOLERANCE`],
+    /// 1e-7): 1 for coordinates (m, rad) and first-order states, 1e3 for rates
+    /// (so 1e-4 m/s), 0 for an entry left out. All 1 by default.
+    fn error_scale(&self, scale: &mut [f64]) {
+        scale.fill(1.0);
+    }
     /// `dx/dt` at state `x` under torques `tau`, given this state's measurement `kin`.
     fn derivative(&self, t: f64, x: &[f64], kin: &GraspKinematics, tau: &Vector6<f64>, dxdt: &mut [f64], out: &mut PlantOutputs) -> Result<(), SimError>;
     /// Total mechanical energy (arms and object, kinetic plus potential), J.

@@ -299,11 +299,14 @@ impl PadPlant {
     /// its stability bound [`PadPlant::stable_step`] (allocates: set-up
     /// only); ROS2, which treats the pads implicitly and has no stability bound
     /// from them, takes 5e-4 s, where its trajectory stays within 1e-4 m of
-    /// fine RK4 in the squeeze's onset and 1e-5 m after (docs/benchmarks.md).
+    /// fine RK4 in the squeeze's onset and 1e-5 m after (docs/benchmarks.md);
+    /// `rosw`, whose sub-steps its error estimate chooses, samples every 1e-3 s.
     pub fn suggested_step(&self, integrator: crate::sim::Integrator, x: &[f64]) -> f64 {
         match integrator {
             crate::sim::Integrator::Rk4 => 1e-4f64.min(0.9 * self.stable_step(x)),
             crate::sim::Integrator::Ros2 => 5e-4,
+            // the step between samples; the method's sub-steps follow its error estimate
+            crate::sim::Integrator::Rosw => 1e-3,
         }
     }
 
@@ -481,6 +484,15 @@ impl Plant for PadPlant {
             }
         }
         Some(f)
+    }
+
+    /// q and z (m, rad) and the bristles (m) at 1, their rates at 1e3, the
+    /// time since the release left out ([`Plant::error_scale`]).
+    fn error_scale(&self, scale: &mut [f64]) {
+        scale[..RATES].fill(1.0);
+        scale[RATES..BRISTLES].fill(1e3);
+        scale[BRISTLES..RELEASED].fill(1.0);
+        scale[RELEASED] = 0.0;
     }
 
     fn joint_state(&self, x: &[f64], _kin: &GraspKinematics) -> ([Vector3<f64>; 2], [Vector3<f64>; 2]) {

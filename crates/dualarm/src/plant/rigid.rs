@@ -118,6 +118,12 @@ impl Plant for RigidGrasp {
         Ok(true)
     }
 
+    /// z (m, rad) at 1, ż at 1e3 ([`Plant::error_scale`]).
+    fn error_scale(&self, scale: &mut [f64]) {
+        scale[..3].fill(1.0);
+        scale[3..6].fill(1e3);
+    }
+
     fn derivative(&self, t: f64, _x: &[f64], kin: &GraspKinematics, tau: &Vector6<f64>, dxdt: &mut [f64], out: &mut PlantOutputs) -> Result<(), SimError> {
         let (z_ddot, w) = self.forward_dynamics(kin, tau);
         if !z_ddot.iter().all(|v| v.is_finite()) {

@@ -4,6 +4,7 @@
 
 pub mod rk4;
 pub mod rosenbrock;
+pub mod rosenbrock_w;
 pub mod sampled;
 pub mod step;
 
@@ -27,6 +28,18 @@ pub trait LinearlyImplicit: System {
     fn prepare_implicit(&mut self, t: f64, x: &[f64], g: f64) -> Result<(), SimError>;
     /// `f ← (I − g J)⁻¹ f` with the J and g of the last [`LinearlyImplicit::prepare_implicit`].
     fn solve_implicit(&self, f: &mut [f64]);
+    /// Factorises `I − g J` again for a new `g`, keeping the J of the last
+    /// [`LinearlyImplicit::prepare_implicit`] (a W-method may lag its J);
+    /// false when there is none yet (call `prepare_implicit` then).
+    fn refactorise(&mut self, _g: f64) -> Result<bool, SimError> {
+        Ok(false)
+    }
+    /// The size of each state entry's local error that an error-controlled
+    /// step ([`rosenbrock_w`]) compares with its tolerance: entry i's error
+    /// divided by `scale[i]`; 0 leaves the entry out. All 1 by default.
+    fn error_scale(&self, scale: &mut [f64]) {
+        scale.fill(1.0);
+    }
 }
 
 /// Which fixed-step integrator advances a run (`sim.integrator`).
@@ -40,11 +53,22 @@ pub enum Integrator {
     /// The linearly implicit ROS2 method ([`rosenbrock::Ros2`]), second order,
     /// with the plant's stiff contact forces treated implicitly.
     Ros2,
+    /// The Rosenbrock-W method ROS34PW2 ([`rosenbrock_w`]), third order,
+    /// L-stable, the plant's stiff contact forces in its implicit part, with
+    /// sub-steps chosen by its error estimate inside every step of `sim.dt`
+    /// ([`rosenbrock_w::TOLERANCE`]): accurate through the pads' onsets and
+    /// slips at a fraction of RK4's cost.
+    Rosw,
 }
 
 impl Integrator {
     /// Every integrator, as written in a scenario.
-    pub const ALL: [&'static str; 2] = ["rk4", "ros2"];
+    pub const ALL: [&'static str; 3] = ["rk4", "ros2", "rosw"];
+
+    /// The name as written in a scenario.
+    pub fn name(&self) -> &'static str {
+        Self::ALL[*self as usize]
+    }
 
     /// Whether this is RK4, the default (left out of a written scenario, which
     /// then reads as before this key existed).
@@ -98,6 +122,7 @@ pub fn simulate_with<S: LinearlyImplicit, O: Observer<S>>(
             }
             ros.observe_at(system, t0 + steps as f64 * dt, x, observer)
         }
+        Integrator::Rosw => rosenbrock_w::RosenbrockW::new(rosenbrock_w::Tableau::ros34pw2(), system.dim()).simulate(system, x, t0, dt, steps, observer),
     }
 }
 
