@@ -1,7 +1,8 @@
-//! Writing a run against simulating it (issue 25, item 1): the reference run
+//! Writing a run against simulating it (issue 25, item 2): the reference run
 //! simulated with its 3001 samples kept in memory, and the same 3001 samples
 //! written as `timeseries.csv` (formatting, the digest, the file's writes and
-//! its `sync_all`). Goal: writing ≤ 0.5 × simulating.
+//! its `sync_all`), and the same values through std's `Display` (the
+//! formatting before this writer). Goal: writing ≤ 0.5 × simulating.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use dualarm::record::Recorder;
@@ -30,6 +31,22 @@ fn bench(c: &mut Criterion<common::Clock>) {
                 w.write(s).unwrap();
             }
             black_box(w.finish().unwrap())
+        })
+    });
+    // the same values formatted as before this writer (std's Display, one
+    // `write!` per value into one buffer, no file): the formatter's share
+    group.bench_function("format_reference_3001_rows_std_display", |b| {
+        let mut buf = Vec::with_capacity(1 << 22);
+        b.iter(|| {
+            use std::io::Write;
+            buf.clear();
+            for s in &rec.samples {
+                for v in s.0.iter() {
+                    write!(buf, "{v},").unwrap();
+                }
+                buf.push(b'\n');
+            }
+            black_box(buf.len())
         })
     });
     group.finish();

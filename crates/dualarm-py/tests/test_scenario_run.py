@@ -20,7 +20,7 @@ SETS = [("controller.kind", "eq14"), ("sim.duration", 0.5), ("controller.gains.k
 
 def printed_time(t, step):
     """The `t` column's value for the simulation's time t = k * step: the
-    double nearest the exact decimal k x step (README, *Output files*)."""
+    double nearest the exact decimal k x step (docs/outputs.md)."""
     k = round(t / step)
     assert k * step == t, (t, step)
     with localcontext() as c:

@@ -1,4 +1,4 @@
-//! Numbers as `timeseries.csv` prints them (README, *Output files*).
+//! Numbers as `timeseries.csv` prints them (docs/outputs.md).
 //!
 //! **Values** ([`write_f64`]): the shortest decimal that reads back as the
 //! same `f64` (Schubfach/Żmij, the `zmij` crate), plain for
