@@ -17,7 +17,9 @@ fn bench(c: &mut Criterion<common::Clock>) {
     let mut group = c.benchmark_group("pad_run");
     group.sample_size(10);
     let cases = [
-        ("auto_3s_rk4_dt1e-4", Integrator::Rk4, 1e-4), ("auto_3s_ros2_dt1e-3", Integrator::Ros2, 1e-3), ("auto_3s_ros2_dt5e-4", Integrator::Ros2, 5e-4),
+        ("auto_3s_rk4_dt1e-4", Integrator::Rk4, 1e-4),
+        ("auto_3s_ros2_dt1e-3", Integrator::Ros2, 1e-3),
+        ("auto_3s_ros2_dt5e-4", Integrator::Ros2, 5e-4),
         ("auto_3s_rosw_dt1e-3", Integrator::Rosw, 1e-3),
     ];
     for (name, integrator, dt) in cases {

@@ -278,7 +278,9 @@ impl Scenario {
             (AnyPlant::Rigid(_), _) => (None, None),
         };
         if period.is_some() && sim.integrator != Integrator::Rk4 {
-            return Err(ParamError::new("sim.integrator", sim.integrator.name(), "\"rk4\" with controller.rate (the sampled loop's plant sub-steps are RK4)").into());
+            return Err(
+                ParamError::new("sim.integrator", sim.integrator.name(), "\"rk4\" with controller.rate (the sampled loop's plant sub-steps are RK4)").into()
+            );
         }
         let step = choose_step(sim.dt, period, bound, suggested)?;
         let mut scenario = self.clone();

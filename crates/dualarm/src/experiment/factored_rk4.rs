@@ -109,7 +109,15 @@ impl FactoredRk4 {
 /// `Ŵ_n + Σ_k shifts[k] K_k` (x's weights hold Ŵ_n); this stage's rate kept
 /// in `stages`. Shared by the factored steppers (RK4 here, Rosenbrock-W in
 /// [`super::factored_rosw`]).
-pub(super) fn stage(stages: &mut FactoredStages, system: &mut Loop, t: f64, x: &[f64], dxdt: &mut [f64], index: usize, shifts: &[f64; 4]) -> Result<(), SimError> {
+pub(super) fn stage(
+    stages: &mut FactoredStages,
+    system: &mut Loop,
+    t: f64,
+    x: &[f64],
+    dxdt: &mut [f64],
+    index: usize,
+    shifts: &[f64; 4],
+) -> Result<(), SimError> {
     let held = system.evaluate_with(t, x, dxdt, |c, kin, r, xc, dxc| match c {
         AnyController::Adaptive(a) => a.control_factored(kin, r, xc, dxc, stages, index, shifts),
         // FactoredRk4::new admits the adaptive controller alone

@@ -19,8 +19,8 @@ use core::ops::Range;
 use super::factored_rk4::{rank_one, stage};
 use super::Loop;
 use crate::control::adaptive::{AdaptiveController, FactoredStages};
-use crate::error::SimError;
 use crate::control::Controller;
+use crate::error::SimError;
 use crate::sim::rosenbrock_w::{scaled_error, StepControl, Tableau, Verdict, MAX_STAGES};
 use crate::sim::{check_state_length, LinearlyImplicit, Observer, System};
 
@@ -144,7 +144,15 @@ impl FactoredRosW {
 
     /// Advances `x` from `t` to `t_end` in error-controlled sub-steps,
     /// handing `(t, x)` to `observer` after the first evaluation.
-    pub fn advance<O: Observer<Loop>>(&mut self, system: &mut Loop, control: &mut StepControl, t: f64, t_end: f64, x: &mut [f64], observer: &mut O) -> Result<(), SimError> {
+    pub fn advance<O: Observer<Loop>>(
+        &mut self,
+        system: &mut Loop,
+        control: &mut StepControl,
+        t: f64,
+        t_end: f64,
+        x: &mut [f64],
+        observer: &mut O,
+    ) -> Result<(), SimError> {
         system.error_scale(&mut self.scale);
         let (a, b) = (self.weights.start, self.weights.end);
         let mut now = t;
@@ -221,4 +229,3 @@ mod tests {
         assert!((w.iter().sum::<f64>() - 1e-3).abs() < 1e-15, "{}", w.iter().sum::<f64>());
     }
 }
-

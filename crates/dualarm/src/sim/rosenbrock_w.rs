@@ -85,7 +85,16 @@ impl Tableau {
                 inv[i][col] = (rhs - sum) / big_gamma[i][i];
             }
         }
-        let mut t = Self { stages: s, gamma, a: [[0.0; MAX_STAGES]; MAX_STAGES], c: [[0.0; MAX_STAGES]; MAX_STAGES], alpha: [0.0; MAX_STAGES], m: [0.0; MAX_STAGES], e: [0.0; MAX_STAGES], order };
+        let mut t = Self {
+            stages: s,
+            gamma,
+            a: [[0.0; MAX_STAGES]; MAX_STAGES],
+            c: [[0.0; MAX_STAGES]; MAX_STAGES],
+            alpha: [0.0; MAX_STAGES],
+            m: [0.0; MAX_STAGES],
+            e: [0.0; MAX_STAGES],
+            order,
+        };
         for i in 0..s {
             t.alpha[i] = big_a[i].iter().sum();
             for j in 0..i {
@@ -379,7 +388,15 @@ impl RosenbrockW {
     /// in error-controlled sub-steps, observed at `t_k = t0 + k dt` and at
     /// the end (as [`super::simulate`]). On a failure `x` holds the last
     /// accepted sub-step.
-    pub fn simulate<S: LinearlyImplicit, O: Observer<S>>(&mut self, system: &mut S, x: &mut [f64], t0: f64, dt: f64, steps: usize, observer: &mut O) -> Result<(), SimError> {
+    pub fn simulate<S: LinearlyImplicit, O: Observer<S>>(
+        &mut self,
+        system: &mut S,
+        x: &mut [f64],
+        t0: f64,
+        dt: f64,
+        steps: usize,
+        observer: &mut O,
+    ) -> Result<(), SimError> {
         super::check_state_length(system, x, t0)?;
         let mut control = StepControl::new(dt);
         for k in 0..steps {
