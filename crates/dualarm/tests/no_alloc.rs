@@ -189,3 +189,34 @@ fn optimal_squeeze_control_step_and_pad_loop_do_not_allocate() {
         assert_eq!(n, 0, "optimal: the pad loop allocated {n} times");
     }
 }
+
+#[test]
+fn rosw_pad_loop_does_not_allocate() {
+    use dualarm::control::squeeze::Squeeze;
+    use dualarm::experiment::FactoredRosW;
+    use dualarm::scenario::PlantKind;
+    use dualarm::sim::rosenbrock_w::{RosenbrockW, Tableau};
+    let mut sc = Scenario::default();
+    sc.plant.kind = PlantKind::Friction;
+    sc.controller.squeeze = Squeeze::Auto;
+    sc.sim.integrator = dualarm::sim::Integrator::Rosw;
+    // the squeeze's onset: rejected sub-steps and fresh Jacobians
+    sc.sim.duration = 0.1;
+    let ex = sc.build().unwrap();
+    let steps = ex.steps;
+    // the factored stepper (the paper's network law), then the plain method on the full state
+    let mut sys = ex.system.clone();
+    let mut w = FactoredRosW::new(&sys).expect("the reference controller's weights are rank one");
+    let mut x = ex.x0.clone();
+    let mut rec = Recorder::with_capacity(steps + 1);
+    let n = allocations_during(|| w.simulate(&mut sys, &mut x, 0.0, ex.dt, steps, &mut rec).unwrap());
+    assert_eq!(rec.samples.len(), steps + 1);
+    assert_eq!(n, 0, "factored rosw: the pad loop allocated {n} times");
+    let mut sys = ex.system.clone();
+    let mut m = RosenbrockW::new(Tableau::ros34pw2(), sys.dim());
+    let mut x = ex.x0.clone();
+    let mut rec = Recorder::with_capacity(steps + 1);
+    let n = allocations_during(|| m.simulate(&mut sys, &mut x, 0.0, ex.dt, steps, &mut rec).unwrap());
+    assert_eq!(rec.samples.len(), steps + 1);
+    assert_eq!(n, 0, "rosw: the pad loop allocated {n} times");
+}
