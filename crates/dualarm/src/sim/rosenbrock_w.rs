@@ -109,7 +109,9 @@ impl Tableau {
 
     /// ROS34PW2 of Rang & Angermann (BIT 45, 2005): 4 stages, order 3 as a
     /// W-method (any J), embedded order 2, stiffly accurate and L-stable,
-    /// γ = 0.435866521508459; its tables as printed there.
+    /// γ = 0.435866521508459; its tables as printed there (17 significant
+    /// digits, more than an f64 holds: kept as printed).
+    #[allow(clippy::excessive_precision)]
     pub fn ros34pw2() -> Self {
         let g = 4.3586652150845900e-01;
         Self::new(
