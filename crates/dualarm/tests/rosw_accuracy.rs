@@ -29,7 +29,7 @@ fn run(integrator: Integrator, dt: f64, w0: f64, duration: f64, every: usize) ->
     let mut out = Vec::with_capacity(ex.steps / every + 2);
     let mut k = 0usize;
     let mut obs = |_t: f64, _x: &[f64], s: &Loop| {
-        if k % every == 0 {
+        if k.is_multiple_of(every) {
             let o = s.outputs().expect("observed after an evaluation");
             out.push(([o.kin.z[0], o.kin.z[1], o.kin.z[2]], o.plant.held));
         }

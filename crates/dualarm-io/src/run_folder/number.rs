@@ -74,7 +74,7 @@ impl StepTime {
     #[inline]
     pub fn count(&self, t: f64) -> Option<u64> {
         let k = (t / self.step).round();
-        (k >= 0.0 && k < MAX_COUNT && k * self.step == t).then_some(k as u64)
+        ((0.0..MAX_COUNT).contains(&k) && k * self.step == t).then_some(k as u64)
     }
 
     /// Appends `t`: the decimal `k × Δt` when `t = k ⊗ Δt`, else [`write_f64`].
@@ -125,7 +125,7 @@ fn write_decimal(out: &mut Vec<u8>, mut n: u128, mut e: i32) {
             *m /= 10;
         }
     } else {
-        while n % 10 == 0 {
+        while n.is_multiple_of(10) {
             n /= 10;
             e += 1;
         }
@@ -233,10 +233,8 @@ mod tests {
 
     #[test]
     fn digits_are_as_few_as_display_s() {
-        let mut z = 7u64;
-        for _ in 0..100_000 {
+        for z in 7..100_007u64 {
             let v = f64::from_bits(dualarm::random::splitmix64(z));
-            z += 1;
             if v.is_finite() {
                 // as many significant digits as std's shortest form (the digits
                 // themselves may differ where the value lies halfway between two)
