@@ -111,7 +111,7 @@ pub const KEYS: &[Key] = &[
     opt("controller.identification.tracking", "", "k_t >= 0: weight of the tracking term Y0^T s0 (composite, memory); omitted: 1"),
     opt("controller.identification.regressor", "-", "the motion W is computed along: \"measured\" (the default) or \"planned\" (free of sensor noise and lag, off by the tracking error)"),
     opt("controller.identification.projection", "-", "keep (M^, J^) physically consistent (M > 0, 0 < J <= M R^2) by projection; omitted: true"),
-    opt("controller.discretization", "-", "with controller.rate: \"euler\" (the law at t_k, held; the default) or \"implicit\" (the law at the errors predicted for t_k + T; docs/digital-control.md)"),
+    opt("controller.discretization", "-", "with controller.rate: \"euler\" (the law at t_k, held; the default) only: \"implicit\" is not validated yet and refused (docs/digital-control.md, The implicit design)"),
     opt("controller.adaptation.sigma", "", "sigma-modification (leakage): dW^/dt = Gamma (h xi^T - sigma W^)"),
     opt("controller.adaptation.sigma_switch", "", "M0: switching sigma, 0 for ||W^|| <= M0, ramps to sigma at 2 M0"),
     opt("controller.adaptation.e_modification", "", "nu of the e-modification: dW^/dt = Gamma (h xi^T - nu ||xi|| W^)"),

@@ -148,6 +148,14 @@ impl Scenario {
             return Ok(d);
         }
         let name = format!("\"{}\"", Discretization::ALL[d as usize]);
+        if d == Discretization::Implicit {
+            // the design is in the library for the analysis of sampled_stability, not yet for runs
+            return Err(ParamError::new(
+                "controller.discretization",
+                name,
+                "\"euler\" (the implicit design is not validated yet: its sampled-loop bound predicts stability only above 86.8 Hz on the reference, not the 50 Hz it aims at; docs/digital-control.md, The implicit design)",
+            ));
+        }
         if period.is_none() {
             return Err(ParamError::new(
                 "controller.discretization",
