@@ -36,18 +36,8 @@ struct Case {
 }
 
 /// The defaults of a case: exit 0, nothing named, nothing checked.
-const CASE: Case = Case {
-    class: 0,
-    what: "",
-    args: |_| Vec::new(),
-    code: 0,
-    names: &[],
-    absent: None,
-    stdout_full: false,
-    after: None,
-    stdout_names: &[],
-    not_names: &[],
-};
+const CASE: Case =
+    Case { class: 0, what: "", args: |_| Vec::new(), code: 0, names: &[], absent: None, stdout_full: false, after: None, stdout_names: &[], not_names: &[] };
 
 fn args(a: &[&str]) -> Vec<String> {
     a.iter().map(|x| x.to_string()).collect()
@@ -406,7 +396,9 @@ const CASES_21: &[Case] = &[
     Case {
         class: 9,
         what: "compare --force into a user's folder",
-        args: |d| args(&["compare", "--vary", "controller.kind=paper,eq14", "--set", "sim.duration=0.02", "--no-plots", "--force", "--out", s(&users_folder(d))]),
+        args: |d| {
+            args(&["compare", "--vary", "controller.kind=paper,eq14", "--set", "sim.duration=0.02", "--no-plots", "--force", "--out", s(&users_folder(d))])
+        },
         code: 2,
         names: &["w", "--force"],
         after: Some(keep_kept),

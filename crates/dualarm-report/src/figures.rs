@@ -126,7 +126,11 @@ fn with_after_transient(run: &RunData, panels: Vec<Panel>, caption: &mut String)
     ));
     let mut out = Vec::with_capacity(2 * rows);
     for p in panels {
-        let tail = Panel { y_label: format!("{}, t ≥ {START_TRANSIENT} s", p.y_label), x_label: p.x_label.clone(), series: p.series.iter().map(|s| from_time(s, START_TRANSIENT)).collect() };
+        let tail = Panel {
+            y_label: format!("{}, t ≥ {START_TRANSIENT} s", p.y_label),
+            x_label: p.x_label.clone(),
+            series: p.series.iter().map(|s| from_time(s, START_TRANSIENT)).collect(),
+        };
         out.push(p);
         out.push(tail);
     }

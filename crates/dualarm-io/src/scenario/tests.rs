@@ -129,7 +129,9 @@ fn a_scenario_file_is_read_only_up_to_its_size_limit() {
 #[test]
 fn optional_tables_and_keys_are_named_as_such() {
     // a valid table given a single value: what it holds, not "unknown key"
-    for (set, key) in [("sensors=1", "sensors.encoder_counts"), ("actuators=1", "actuators.torque_limit"), ("controller.adaptation=1", "controller.adaptation.sigma")] {
+    for (set, key) in
+        [("sensors=1", "sensors.encoder_counts"), ("actuators=1", "actuators.torque_limit"), ("controller.adaptation=1", "controller.adaptation.sigma")]
+    {
         let e = resolve("", "t", None, &sets(&[set])).unwrap_err().to_string();
         assert!(!e.contains("unknown key") && e.contains("a table") && e.contains(key), "{set}: {e}");
     }
