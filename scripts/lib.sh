@@ -20,7 +20,8 @@ apt_install() {
         ours=1
     fi
     echo "installing Debian packages: $* (apt-get; its output in $log)"
-    local ok=1
+    local ok=1 before
+    before=$(dpkg-query -W -f='${Package}\n' 2>/dev/null | sort || true)
     if [ -z "${DUALARM_APT_UPDATED:-}" ]; then
         { apt-get update -qq >>"$log" 2>&1 || { sleep 10; apt-get update -qq >>"$log" 2>&1; }; } || ok=""
         export DUALARM_APT_UPDATED=1
@@ -31,7 +32,10 @@ apt_install() {
             || ok=""
     fi
     [ -n "$ours" ] && rm -f "$policy"
-    disable_units "$@"
+    # every package this install added (the ones named and their dependencies: slurm-wlm's
+    # units are in slurmd and slurmctld)
+    # shellcheck disable=SC2046
+    disable_units $(comm -13 <(echo "$before") <(dpkg-query -W -f='${Package}\n' 2>/dev/null | sort))
     if [ -z "$ok" ]; then
         tail -n 20 "$log" >&2
         echo "missing: Debian packages $* (apt-get failed; its log: $log)" >&2

@@ -12,7 +12,7 @@ source scripts/target-level.sh
 cat <<'SAY'
 == what the tests need and what this command installs when it is missing
    needs: Rust stable (cargo), python3 >= 3.9 with venv, network access to Debian's and
-   PyPI's package servers for a first run, about 2 GB of disk under target/
+   PyPI's package servers for a first run, about 7 GB of disk under target/
    installs (as root, with apt-get, quietly; no service is started or left enabled):
      chromium (the report's browser tests), slurm-wlm and munge (the Slurm test, which
      starts its own one-node cluster and stops it)

@@ -182,13 +182,15 @@ pub fn summary_figure(summary: &Value, place: &str) -> f64 {
 /// prints ([`dualarm_io::run_folder::table::rows`]), their values from
 /// summary.json, and against the paper only on the paper's scenario.
 fn summary_table(run: &RunData) -> String {
-    use dualarm_io::run_folder::table::{rows, sections, value_text, Paper};
+    use dualarm_io::run_folder::table::{has_squeeze, rows, value_text, Paper};
     let paper_scenario = is_paper_scenario(run);
     let paper_head = if paper_scenario { "paper (reference scenario)" } else { "paper" };
     let mut s =
         format!("<table class=\"summary\">\n<thead><tr><th>quantity</th><th>unit</th><th>this run</th><th>{paper_head}</th><th></th></tr></thead>\n<tbody>\n");
     let fig = |place: &str| summary_figure(&run.summary, place);
-    let (friction, squeeze) = sections([fig("max_friction_ratio.1"), fig("max_friction_ratio.2")], fig("squeeze.internal_force_error_rms"));
+    // the friction rows for a plant with a friction law (its ratios may be infinite: null in summary.json)
+    let friction = run.scenario.plant.kind == dualarm::scenario::PlantKind::Friction;
+    let squeeze = has_squeeze(fig("squeeze.internal_force_error_rms"));
     let dropped = drop_time(run);
     for r in rows(friction, squeeze) {
         let v = fig(r.figure.json);

@@ -44,3 +44,33 @@ fn the_last_sample_equals_step_n_of_a_run_one_step_longer() {
     assert_eq!(bits(&short[300]), bits(&long[300]));
     assert_ne!(long[300].0, long[301].0, "the longer run moved on");
 }
+
+#[test]
+fn a_summary_of_no_sample_has_no_figure() {
+    // never a 0 that reads as a perfect run: NaN (null in summary.json), status failed
+    let s = dualarm::record::Summary::of(&[]);
+    assert!(s.max_abs_error.iter().chain(&s.final_abs_error).chain(&s.min_normal_force).all(|v| v.is_nan()), "{s:?}");
+    assert!(s.max_abs_torque.is_nan());
+    assert_eq!(s.status(false), "failed");
+}
+
+#[test]
+fn a_summary_counts_errors_and_forces_while_held() {
+    // the same samples, the later ones dropped: their errors and forces do not count
+    let mut samples = record(0.05, 1e-3);
+    let held = dualarm::record::column("held").unwrap();
+    let e_y = dualarm::record::column("e_y").unwrap();
+    let f1 = dualarm::record::column("f1").unwrap();
+    let all = dualarm::record::Summary::of(&samples);
+    for s in samples.iter_mut().skip(30) {
+        s.0[held] = 0.0;
+        s.0[e_y] = 43.0;
+        s.0[f1] = -1e3;
+    }
+    let dropped = dualarm::record::Summary::of(&samples);
+    let before = dualarm::record::Summary::of(&samples[..30]);
+    assert_eq!(dropped.max_abs_error, before.max_abs_error);
+    assert_eq!(dropped.min_normal_force, before.min_normal_force);
+    assert_eq!(dropped.final_abs_error[1], 43.0, "the final error is the last sample's");
+    assert!(dropped.dropped_at.is_some() && all.dropped_at.is_none());
+}

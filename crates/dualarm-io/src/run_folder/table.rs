@@ -78,10 +78,15 @@ pub fn rows(friction: bool, squeeze: bool) -> Vec<Row> {
     out
 }
 
-/// Whether a run has the friction rows (a plant with a friction law) and the
-/// squeeze rows (a controller with F^d), from its figures.
-pub fn sections(max_friction_ratio: [f64; 2], internal_force_error_rms: f64) -> (bool, bool) {
-    (max_friction_ratio.iter().any(|r| !r.is_nan()), internal_force_error_rms.is_finite())
+/// Whether a run's summary has the friction rows: its plant has a friction
+/// law (the rigid grasp's ratios are NaN).
+pub fn has_friction(s: &Summary) -> bool {
+    s.max_friction_ratio.iter().any(|r| !r.is_nan())
+}
+
+/// Whether a run has the squeeze rows: its controller asked for an F^d.
+pub fn has_squeeze(internal_force_error_rms: f64) -> bool {
+    internal_force_error_rms.is_finite()
 }
 
 /// A row's value as the table shows it: 4 significant digits, "-" when not
@@ -117,7 +122,7 @@ pub fn sci(x: f64) -> String {
 /// paper's experiment (`paper_scenario`, [`super::is_paper_scenario`]), else a note.
 pub fn render(s: &Summary, paper_scenario: bool) -> String {
     let f = RunFigures { summary: s, steps: s.steps };
-    let (friction, squeeze) = sections(s.max_friction_ratio, s.internal_force_error_rms);
+    let (friction, squeeze) = (has_friction(s), has_squeeze(s.internal_force_error_rms));
     let head = if paper_scenario { "paper" } else { "paper: not compared (another scenario than the paper's)" };
     let mut out = format!("{:<16} {:<4} {:>11}   {head}\n", "", "unit", "this run");
     for r in rows(friction, squeeze) {
