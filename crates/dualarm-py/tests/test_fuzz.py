@@ -60,18 +60,20 @@ def test_scenario_from_toml(text):
 CONTROLLER = dualarm.Controller(dualarm.Scenario().set("controller.rate", 1000))
 _OBS = dualarm.Sim(dualarm.Scenario().set("controller.rate", 1000)).reset()
 START = (_OBS["q"], _OBS["qdot"], _OBS["z"], _OBS["zdot"])
+# the state at t = 0, put back after each example (cheaper than reset(), which rebuilds)
+START_STATE = CONTROLLER.state.copy()
 
 
 @SETTINGS
 @given(t=floats, q=vectors, qd=vectors, z=vectors, zd=vectors, state=vectors, sigma=vectors)
 def test_controller_inputs(t, q, qd, z, zd, state, sigma):
     c = CONTROLLER
-    c.reset()
+    c.state = START_STATE
     call(c.step, t, q, qd, z, zd)
     call(setattr, c, "state", state)
     call(setattr, c, "sigma0_hat", sigma)
     # whatever was refused, the controller still steps from the start state
-    c.reset()
+    c.state = START_STATE
     out = c.step(0.0, *START)
     assert all(math.isfinite(v) for v in out)
 
