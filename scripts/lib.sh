@@ -50,7 +50,8 @@ apt_install() {
 disable_units() {
     local pkg unit
     for pkg in "$@"; do
-        dpkg -L "$pkg" 2>/dev/null | grep -E '^/(usr/)?lib/systemd/system/[^/]+\.(service|socket|timer)$' | while read -r unit; do
+        # (a package without units is no failure: grep's status is ignored under pipefail)
+        { dpkg -L "$pkg" 2>/dev/null | grep -E '^/(usr/)?lib/systemd/system/[^/]+\.(service|socket|timer)$' || true; } | while read -r unit; do
             unit=$(basename "$unit")
             if command -v deb-systemd-helper >/dev/null; then
                 deb-systemd-helper disable "$unit" >/dev/null 2>&1 || true
