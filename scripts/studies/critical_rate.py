@@ -3,7 +3,10 @@
 the bound of dualarm::sampled_stability (the critical_rate example) against
 the measured lowest rate that tracks, found by bisection on controller.rate
 with `dualarm run` (tracks = the run completes with each max error within 2x
-the continuous-time run's, as in the doc). Usage:
+the continuous-time run's, as in the doc), and the lowest rate at which the
+run completes (the loop is stable; with a measurement delay or the exact model
+a stable run can still miss the 2x, so that column is the one the bound
+predicts there). Usage:
     scripts/studies/critical_rate.py BIN EXAMPLE OUT_DIR [bound|designs]
 BIN the release dualarm, EXAMPLE the release critical_rate example."""
 import json, os, subprocess, sys
@@ -36,10 +39,14 @@ def predicted(sets):
     return float(out[1]), float(out[3])
 
 
-def lowest_rate(base, lo, hi):
-    """Bisection to 1 Hz between a rate that fails (lo) and one that tracks (hi)."""
+def lowest_rate(base, lo, hi, completes=False):
+    """Bisection to 1 Hz between a rate that fails (lo) and one that tracks (hi);
+    with completes, one at which the run ends early and one at which it completes."""
     ref = run([s for s in base if not s.startswith("sensors.")])["max_abs_error"]
-    ok = lambda r: tracks(run(base + [f"controller.rate={r}"]), ref)
+    if completes:
+        ok = lambda r: run(base + [f"controller.rate={r}"]).get("status") == "ok"
+    else:
+        ok = lambda r: tracks(run(base + [f"controller.rate={r}"]), ref)
     while ok(lo):
         lo = max(1, lo // 2)
         if lo == 1:
@@ -74,8 +81,8 @@ SETTINGS = [
 ]
 
 if SECTION == "bound":
-    print("| setting | Λ/2 Hz | predicted Hz (at t s) | measured: lowest that tracks / highest that fails Hz | predicted / measured | command at the measured rate |")
-    print("|---|---|---|---|---|---|")
+    print("| setting | Λ/2 Hz | predicted Hz (at t s) | lowest that tracks / highest that does not Hz | predicted / tracks | lowest that completes / highest that fails Hz | predicted / completes | command at the lowest rate that completes |")
+    print("|---|---|---|---|---|---|---|---|")
     for label, sets in SETTINGS:
         lam = 350.0
         for s in sets:
@@ -84,9 +91,12 @@ if SECTION == "bound":
         p, at = predicted(sets)
         guess = int(p)
         hi, lo = lowest_rate(sets, max(1, int(guess * 0.8)), int(guess * 1.2) + 1)
-        ratio = p / hi if hi else float("nan")
-        cmd = "dualarm run " + " ".join(f"--set {s}" for s in sets + [f"controller.rate={hi}"])
-        print(f"| {label} | {lam / 2:.1f} | {p:.1f} (at {at:.2f}) | {hi} / {lo} | {ratio:.3f} | `{cmd}` |")
+        chi, clo = lowest_rate(sets, max(1, int(guess * 0.8)), int(guess * 1.2) + 1, completes=True)
+        tracks_cell = f"{hi} / {lo}" if hi else f"none up to {lo}"
+        ratio = f"{p / hi:.3f}" if hi else "—"
+        cratio = f"{p / chi:.3f}" if chi else "—"
+        cmd = "dualarm run " + " ".join(f"--set {s}" for s in sets + [f"controller.rate={chi}"])
+        print(f"| {label} | {lam / 2:.1f} | {p:.1f} (at {at:.2f}) | {tracks_cell} | {ratio} | {chi} / {clo} | {cratio} | `{cmd}` |")
 
 if SECTION == "designs":
     KINDS = [("paper, Ŵ(0) = 6", []), ("paper, Ŵ(0) = 0", ["controller.rbf.w0=0"]), ("paper-no-nn", ["controller.kind=paper-no-nn"]), ("eq14", ["controller.kind=eq14"])]

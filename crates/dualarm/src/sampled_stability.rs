@@ -273,6 +273,48 @@ pub fn critical_rate(ex: &crate::Experiment, poses: usize, delay: usize, design:
     Some(worst)
 }
 
+/// Whether the scenario `sc` tracks at `controller.rate = rate` Hz, as
+/// docs/digital-control.md defines it: the run completes with each of
+/// max |e_x|, max |e_y|, max |e_θ| within 2× those of `continuous`, the
+/// summary of the same scenario run in continuous time.
+pub fn tracks_at(sc: &crate::Scenario, rate: u32, continuous: &crate::Summary) -> Result<bool, crate::BuildError> {
+    let mut s = sc.clone();
+    s.controller.rate = Some(rate as f64);
+    let (run, failed) = summary_of(&s)?;
+    Ok(!failed && (0..3).all(|k| run.max_abs_error[k] <= 2.0 * continuous.max_abs_error[k]))
+}
+
+/// The measured threshold the bound is checked against: the lowest whole
+/// rate in (lo, hi] at which `sc` tracks ([`tracks_at`]), by bisection to
+/// 1 Hz; None when the bracket does not hold (`lo` tracks, or `hi` does not).
+/// Bisection assumes one crossing in the bracket, as the rate tables of
+/// docs/digital-control.md show for every controller.
+pub fn measured_threshold(sc: &crate::Scenario, mut lo: u32, mut hi: u32) -> Result<Option<u32>, crate::BuildError> {
+    let mut continuous = sc.clone();
+    continuous.controller.rate = None;
+    let (reference, _) = summary_of(&continuous)?;
+    if lo >= hi || tracks_at(sc, lo, &reference)? || !tracks_at(sc, hi, &reference)? {
+        return Ok(None);
+    }
+    while hi - lo > 1 {
+        let mid = lo + (hi - lo) / 2;
+        if tracks_at(sc, mid, &reference)? {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Ok(Some(hi))
+}
+
+/// The summary of one run of `sc` (in memory, nothing recorded) and whether it failed.
+fn summary_of(sc: &crate::Scenario) -> Result<(crate::Summary, bool), crate::BuildError> {
+    let mut ex = sc.build()?;
+    let mut s = ex.summary_start();
+    let failed = ex.run(&mut s).is_err();
+    Ok((s.finish(), failed))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

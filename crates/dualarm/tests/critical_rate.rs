@@ -5,41 +5,10 @@
 //! found by bisection to 1 Hz.
 
 use dualarm::control::discretization::Discretization;
-use dualarm::record::Summary;
-use dualarm::sampled_stability::critical_rate;
+use dualarm::sampled_stability::{critical_rate, measured_threshold};
 use dualarm::Scenario;
 
-fn summary(sc: &Scenario) -> (Summary, bool) {
-    let mut ex = sc.build().unwrap();
-    let mut s = ex.summary_start();
-    let failed = ex.run(&mut s).is_err();
-    (s.finish(), failed)
-}
-
-/// The lowest whole rate in (lo, hi] that tracks, given that `lo` fails and `hi` tracks.
-fn threshold(sc: &Scenario, mut lo: u32, mut hi: u32) -> u32 {
-    let (reference, _) = summary(sc);
-    let tracks = |rate: u32| {
-        let mut s = sc.clone();
-        s.controller.rate = Some(rate as f64);
-        let (run, failed) = summary(&s);
-        !failed && (0..3).all(|k| run.max_abs_error[k] <= 2.0 * reference.max_abs_error[k])
-    };
-    assert!(!tracks(lo), "{lo} Hz should fail");
-    assert!(tracks(hi), "{hi} Hz should track");
-    while hi - lo > 1 {
-        let mid = (lo + hi) / 2;
-        if tracks(mid) {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
-    hi
-}
-
 #[test]
-#[ignore = "issue 22 item 4, unfinished and unreviewed: its bisection runs for minutes (over the CI budget); run with --ignored"]
 fn the_bound_predicts_the_measured_threshold_within_3_percent() {
     let mut settings = Vec::new();
     // the reference (measured 177 Hz), Λ halved (110 Hz) and doubled (311 Hz), and the
@@ -59,7 +28,8 @@ fn the_bound_predicts_the_measured_threshold_within_3_percent() {
     for (label, sc) in settings {
         let predicted = critical_rate(&sc.build().unwrap(), 200, 0, Discretization::Euler).unwrap().rate;
         let lo = (predicted * 0.9) as u32;
-        let measured = threshold(&sc, lo, (predicted * 1.1) as u32 + 1);
+        let measured = measured_threshold(&sc, lo, (predicted * 1.1) as u32 + 1).unwrap();
+        let measured = measured.unwrap_or_else(|| panic!("{label}: the threshold is not within 10 % of the predicted {predicted:.1} Hz"));
         let ratio = predicted / measured as f64;
         println!("{label}: predicted {predicted:.1} Hz, measured {measured} Hz, ratio {ratio:.4}");
         assert!((ratio - 1.0).abs() <= 0.03, "{label}: predicted {predicted:.1} Hz, measured {measured} Hz");
