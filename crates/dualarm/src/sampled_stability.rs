@@ -276,7 +276,7 @@ pub fn critical_rate(ex: &crate::Experiment, poses: usize, delay: usize, design:
 /// Whether the scenario `sc` tracks at `controller.rate = rate` Hz, as
 /// docs/digital-control.md defines it: the run completes with each of
 /// max |e_x|, max |e_y|, max |e_θ| within 2× those of `continuous`, the
-/// summary of the same scenario run in continuous time.
+/// summary of the same scenario run in continuous time (without its sensors).
 pub fn tracks_at(sc: &crate::Scenario, rate: u32, continuous: &crate::Summary) -> Result<bool, crate::BuildError> {
     let mut s = sc.clone();
     s.controller.rate = Some(rate as f64);
@@ -290,8 +290,10 @@ pub fn tracks_at(sc: &crate::Scenario, rate: u32, continuous: &crate::Summary) -
 /// Bisection assumes one crossing in the bracket, as the rate tables of
 /// docs/digital-control.md show for every controller.
 pub fn measured_threshold(sc: &crate::Scenario, mut lo: u32, mut hi: u32) -> Result<Option<u32>, crate::BuildError> {
+    // the continuous-time run of the same scenario: sensors belong to a sampled loop
     let mut continuous = sc.clone();
     continuous.controller.rate = None;
+    continuous.sensors = None;
     let (reference, _) = summary_of(&continuous)?;
     if lo >= hi || tracks_at(sc, lo, &reference)? || !tracks_at(sc, hi, &reference)? {
         return Ok(None);

@@ -43,7 +43,7 @@ impl TimeseriesWriter {
 
     /// Appends one row.
     pub fn write(&mut self, s: &Sample) -> std::io::Result<()> {
-        let (t, rest) = s.0.split_first().expect("a sample has a time");
+        let [t, rest @ ..] = &s.0;
         match &self.clock {
             Some(c) => c.write(&mut self.buf, *t),
             None => write_f64(&mut self.buf, *t),
